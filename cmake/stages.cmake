@@ -1,0 +1,28 @@
+# l2l_stage(NAME [DEPS...]): one static library per pipeline stage, from src/NAME/*.cc, with
+# public headers in include/lang2ltl/NAME/. A stage links only the stages it names, so an include
+# that climbs the ladder fails to build.
+function(l2l_stage name)
+  file(GLOB _srcs CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/src/${name}/*.cc")
+  set(_target l2l_${name})
+  if(_srcs)
+    add_library(${_target} STATIC ${_srcs})
+    target_include_directories(${_target} PUBLIC "${CMAKE_SOURCE_DIR}/include"
+                               PRIVATE "${CMAKE_SOURCE_DIR}/src")
+    set(_deps)
+    foreach(d IN LISTS ARGN)
+      if(TARGET l2l_${d})
+        list(APPEND _deps l2l_${d})
+      endif()
+    endforeach()
+    target_link_libraries(${_target} PUBLIC ${_deps} Threads::Threads)
+    if(EXISTS "${CMAKE_SOURCE_DIR}/src/${name}/CMakeLists.txt")
+      add_subdirectory("${CMAKE_SOURCE_DIR}/src/${name}" "${CMAKE_BINARY_DIR}/src/${name}")
+    endif()
+  else()
+    add_library(${_target} INTERFACE)
+    target_include_directories(${_target} INTERFACE "${CMAKE_SOURCE_DIR}/include")
+    foreach(d IN LISTS ARGN)
+      target_link_libraries(${_target} INTERFACE l2l_${d})
+    endforeach()
+  endif()
+endfunction()
