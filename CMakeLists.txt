@@ -19,7 +19,7 @@ option(L2L_TRAINING "Build the libtorch training code (needs libtorch-dev)" OFF)
 # Where the shared data lives (datasets, maps); read at test and train time only.
 set(L2L_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "The project's shared/ folder")
 
-add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-missing-field-initializers)
 if(L2L_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)

@@ -6,7 +6,10 @@ cd "$(dirname "$0")/.."
 seconds=${1:-60}
 CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DL2L_FUZZ=ON \
   -DL2L_TESTS=OFF -DL2L_BENCH=OFF -DL2L_SANITIZE=ON -DCMAKE_CXX_COMPILER=clang++ >/dev/null
-cmake --build build-fuzz -j "$(nproc)"
+targets_src=(tests/fuzz/fuzz_*.cc)
+names=()
+for f in "${targets_src[@]}"; do names+=("$(basename "$f" .cc)"); done
+cmake --build build-fuzz -j "$(nproc)" --target "${names[@]}"
 shopt -s nullglob
 targets=(build-fuzz/tests/fuzz/fuzz_*)
 if [ ${#targets[@]} -eq 0 ]; then

@@ -32,3 +32,8 @@ foreach(s IN LISTS _sanity)
   get_filename_component(_n "${s}" NAME_WE)
   add_test(NAME sanity.${_n} COMMAND bash "${s}" "${CMAKE_SOURCE_DIR}")
 endforeach()
+
+# The ltl tests read the gzip-compressed split files of the lifted dataset.
+if(TARGET test_ltl)
+  target_link_libraries(test_ltl PRIVATE ZLIB::ZLIB)
+endif()

@@ -24,6 +24,8 @@ struct node {
   bool safety;
   bool guarantee;
   bool nnf;
+  bool eventual;
+  bool universal;
 };
 
 struct detail_access {
@@ -61,6 +63,67 @@ std::vector<formula> merge_aps(const std::vector<formula>& children) {
             [](formula a, formula b) { return a.ap_name() < b.ap_name(); });
   out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;
+}
+
+// Syntactic pure eventuality / universality (Etessami-Holzmann, as Spot's is_eventual and
+// is_universal): eventual formulas are closed under adding a prefix to the word, universal
+// ones under removing one.
+void compute_eventual_universal(node& n) {
+  const auto& ch = n.children;
+  auto all = [&](auto pred) { return std::all_of(ch.begin(), ch.end(), pred); };
+  auto ev = [](formula c) { return c.is_eventual(); };
+  auto un = [](formula c) { return c.is_universal(); };
+  switch (n.kind) {
+    case op::ff:
+    case op::tt:
+      n.eventual = n.universal = true;
+      break;
+    case op::ap:
+      n.eventual = n.universal = false;
+      break;
+    case op::Not:
+      n.eventual = ch[0].is_universal();
+      n.universal = ch[0].is_eventual();
+      break;
+    case op::X:
+    case op::And:
+    case op::Or:
+      n.eventual = all(ev);
+      n.universal = all(un);
+      break;
+    case op::F:
+      n.eventual = true;
+      n.universal = ch[0].is_universal();
+      break;
+    case op::G:
+      n.eventual = ch[0].is_eventual();
+      n.universal = true;
+      break;
+    case op::U:  // f U e = e, and a universal right side keeps it universal
+      n.eventual = ch[1].is_eventual();
+      n.universal = ch[1].is_universal();
+      break;
+    case op::M:  // g U (f & g)
+      n.eventual = all(ev);
+      n.universal = all(un);
+      break;
+    case op::W:  // (f U g) | G f
+      n.eventual = all(ev);
+      n.universal = ch[1].is_universal();
+      break;
+    case op::R:  // f R u = u
+      n.eventual = all(ev);
+      n.universal = ch[1].is_universal();
+      break;
+    case op::Implies:
+      n.eventual = ch[0].is_universal() && ch[1].is_eventual();
+      n.universal = ch[0].is_eventual() && ch[1].is_universal();
+      break;
+    case op::Xor:
+    case op::Equiv:
+      n.eventual = n.universal = false;
+      break;
+  }
 }
 
 // Computes the cached properties of a node whose kind, name and children are set.
@@ -140,6 +203,7 @@ void compute_properties(node& n) {
     default:
       n.nnf = all([](formula c) { return c.is_nnf(); });
   }
+  compute_eventual_universal(n);
   if (n.kind == op::ap) {
     n.aps.push_back(detail_access::wrap(&n));
   } else {
@@ -383,6 +447,8 @@ bool formula::is_syntactic_stutter_invariant() const noexcept { return n_->no_x;
 bool formula::is_syntactic_safety() const noexcept { return n_->safety; }
 bool formula::is_syntactic_guarantee() const noexcept { return n_->guarantee; }
 bool formula::is_nnf() const noexcept { return n_->nnf; }
+bool formula::is_eventual() const noexcept { return n_->eventual; }
+bool formula::is_universal() const noexcept { return n_->universal; }
 
 int structural_compare(formula a, formula b) noexcept {
   // Iterative, so that deep formulas cannot overflow the stack.

@@ -5,5 +5,6 @@ foreach(src IN LISTS _fuzz)
   add_executable(${_n} "${src}")
   target_compile_options(${_n} PRIVATE -fsanitize=fuzzer)
   target_link_options(${_n} PRIVATE -fsanitize=fuzzer)
-  target_link_libraries(${_n} PRIVATE l2l_eval l2l_pipeline)
+  # Parsers only: keeps the clang build of the fuzzers small.
+  target_link_libraries(${_n} PRIVATE l2l_ltl l2l_maps)
 endforeach()

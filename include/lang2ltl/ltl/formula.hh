@@ -111,6 +111,10 @@ class formula {
   bool is_syntactic_guarantee() const noexcept;
   /// Negation normal form: `!` only on propositions, and no `^ -> <->`.
   bool is_nnf() const noexcept;
+  /// Syntactic pure eventuality (Etessami–Holzmann): u·v ⊨ f whenever v ⊨ f (sufficient).
+  bool is_eventual() const noexcept;
+  /// Syntactic pure universality: v ⊨ f whenever u·v ⊨ f (sufficient).
+  bool is_universal() const noexcept;
 
   friend bool operator==(formula a, formula b) noexcept { return a.n_ == b.n_; }
   friend bool operator!=(formula a, formula b) noexcept { return a.n_ != b.n_; }
