@@ -1,0 +1,101 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// \file
+/// The synthetic lifted-command generator: a hand-written English grammar for the paper's 15
+/// patterns and for compositions of 2-3 patterns, producing lifted examples (English over
+/// placeholder letters, gold LBT formula from the pattern catalogue). Seeded and reproducible;
+/// (pattern, n) pairs and whole pattern types can be excluded so holdout experiments stay honest.
+
+#include <cstdint>
+#include <memory>
+#include <random>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "lang2ltl/data/lifted_dataset.hh"
+#include "lang2ltl/ltl/patterns.hh"
+
+namespace lang2ltl::data {
+
+struct held_out;
+
+/// What the generator may produce.
+struct synth_options {
+  /// Placeholder letters to draw propositions from (distinct letters per command).
+  std::vector<std::string> letters = {"a", "b", "c", "d", "h", "j", "k", "l",
+                                      "n", "o", "p", "q", "r", "s", "y", "z"};
+  /// Take letters in the order of `letters` (a b c ... as in the CSV) instead of at random.
+  bool letters_in_order = false;
+  int min_props = 1;   ///< fewest propositions of list patterns (patterns with a higher minimum keep theirs)
+  int max_props = 5;   ///< most propositions of list patterns
+  int max_count = 12;  ///< largest visit count of the restricted avoidances (1..max_count)
+  /// Share of commands that are compositions of 2-3 patterns (0 = single patterns only).
+  double composition_rate = 0.0;
+  int max_parts = 3;             ///< 2 or 3 parts per composition
+  int max_props_per_part = 3;    ///< list size cap inside compositions (keeps sentences readable)
+  bool punctuation = false;      ///< keep commas and periods (default: the dataset's plain style)
+  bool fillers = true;           ///< politeness, openers and sign-offs
+  /// (pattern_type, n) pairs never to produce, alone or inside a composition. A pair also
+  /// excludes every other pair whose formula is the same (visit 1 = lower_restricted 1 = F a).
+  std::set<std::pair<std::string, int>> exclude_pattern_n;
+  std::set<std::string> exclude_types;  ///< pattern types never to produce
+  std::set<std::string> only_types;     ///< if non-empty, produce only these pattern types
+};
+
+/// Adds what a split holds out (held_out_by) to the exclusions of `opts`.
+void exclude_held_out(synth_options& opts, const held_out& h);
+
+/// How many surface forms the grammar has for one (pattern, n).
+struct surface_count {
+  /// Derivations of the grammar, computed exactly from it (fillers included, letters fixed).
+  /// An upper bound on distinct strings: in the plain style some derivations coincide.
+  double derivations = 0;
+  /// Distinct strings seen in `samples` draws (a lower bound on distinct strings).
+  std::size_t distinct_sampled = 0;
+  std::size_t samples = 0;
+};
+
+/// The generator. Immutable after construction; every draw takes the caller's RNG, so one
+/// generator can serve several threads with their own engines.
+class synthesizer {
+ public:
+  /// \throws std::invalid_argument when the options leave nothing to generate or are invalid.
+  explicit synthesizer(synth_options options = {});
+  ~synthesizer();
+  synthesizer(synthesizer&&) noexcept;
+  synthesizer& operator=(synthesizer&&) noexcept;
+
+  const synth_options& options() const noexcept;
+
+  /// True when (pattern, n) may be produced under the options' exclusions and ranges.
+  bool allowed(ltl::pattern p, int n) const;
+
+  /// The (pattern, n) pairs single commands are drawn from (pattern first, then n).
+  std::vector<std::pair<ltl::pattern, int>> allowed_pairs() const;
+
+  /// One command: a single pattern or (with probability composition_rate) a composition.
+  lifted_example sample(std::mt19937_64& rng) const;
+
+  /// One command of the given pattern and n (n = number of props, or the visit count).
+  /// \throws std::invalid_argument if (p, n) is not allowed.
+  lifted_example sample_pattern(ltl::pattern p, int n, std::mt19937_64& rng) const;
+
+  /// One composition of `parts` (2 or 3) patterns over disjoint letters.
+  lifted_example sample_composition(int parts, std::mt19937_64& rng) const;
+
+  /// `count` commands from a fresh std::mt19937_64 seeded with `seed`.
+  std::vector<lifted_example> generate(std::size_t count, std::uint64_t seed) const;
+
+  /// Surface forms of (p, n): derivations counted from the grammar; distinct strings estimated
+  /// from `samples` draws seeded with `seed`.
+  surface_count count_surface_forms(ltl::pattern p, int n, std::size_t samples = 2000,
+                                    std::uint64_t seed = 1) const;
+
+ private:
+  struct impl;
+  std::unique_ptr<impl> impl_;
+};
+
+}  // namespace lang2ltl::data

@@ -1,0 +1,265 @@
+// SPDX-License-Identifier: MIT
+// The synthetic generator: coverage, reproducibility, exclusions, and exact gold formulas.
+#include "lang2ltl/data/synthetic.hh"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "lang2ltl/data/jsonl.hh"
+#include "lang2ltl/data/splits.hh"
+#include "lang2ltl/ltl/parse.hh"
+#include "lang2ltl/ltl/patterns.hh"
+
+namespace lang2ltl::data {
+namespace {
+
+using ltl::pattern;
+
+bool counted(pattern p) { return ltl::arity(p).kind == ltl::arity_kind::counted; }
+
+/// The pattern instance a single-pattern example claims to be, rebuilt from its props.
+std::string expected_lbt(const lifted_example& e) {
+  const auto p = ltl::pattern_from_name(e.pattern_type);
+  EXPECT_TRUE(p) << e.pattern_type;
+  if (!p) return {};
+  if (counted(*p)) {
+    return ltl::instantiate(*p, std::vector<std::string>{e.props.at(0)},
+                            static_cast<int>(e.props.size()))
+        .lbt;
+  }
+  return ltl::instantiate(*p, e.props).lbt;
+}
+
+std::set<std::string> words_of(const std::string& s) {
+  std::set<std::string> out;
+  std::istringstream in(s);
+  std::string w;
+  while (in >> w) out.insert(w);
+  return out;
+}
+
+TEST(synthetic, covers_every_pattern_every_n_and_large_counts) {
+  synth_options o;
+  o.max_count = 20;
+  const synthesizer gen(o);
+  const auto rows = gen.generate(20000, 7);
+  std::map<std::string, std::set<int>> seen;
+  for (const auto& e : rows) seen[e.pattern_type].insert(num_props(e));
+  EXPECT_EQ(seen.size(), 15u);
+  for (pattern p : ltl::all_patterns()) {
+    if (!ltl::in_paper_dataset(p)) continue;
+    const std::string name(ltl::pattern_name(p));
+    const auto& ns = seen[name];
+    if (counted(p)) {
+      for (int n = 1; n <= 20; ++n) EXPECT_TRUE(ns.contains(n)) << name << " count " << n;
+    } else if (ltl::arity(p).kind == ltl::arity_kind::pair) {
+      EXPECT_EQ(ns, std::set<int>{2}) << name;
+    } else {
+      for (int n = static_cast<int>(ltl::arity(p).min_props); n <= 5; ++n) {
+        EXPECT_TRUE(ns.contains(n)) << name << " n " << n;
+      }
+    }
+  }
+}
+
+TEST(synthetic, every_gold_formula_parses_and_is_its_pattern) {
+  synth_options o;
+  o.max_count = 12;
+  o.composition_rate = 0.3;
+  const synthesizer gen(o);
+  std::mt19937_64 rng(11);
+  int composed = 0;
+  for (int i = 0; i < 5000; ++i) {
+    const auto e = gen.sample(rng);
+    const auto f = ltl::parse_lbt(e.ltl);
+    ASSERT_TRUE(f.ok()) << e.ltl << ": " << f.message();
+    ASSERT_FALSE(e.utterance.empty());
+    // Every placeholder is named in the text, as a whole word.
+    const auto words = words_of(e.utterance);
+    for (const auto& p : e.props) EXPECT_TRUE(words.contains(p)) << p << " in " << e.utterance;
+    if (e.pattern_type.find('+') == std::string::npos) {
+      EXPECT_EQ(e.ltl, expected_lbt(e)) << e.utterance;
+    } else {
+      ++composed;
+      const auto parts = pattern_labels(e.pattern_type);
+      EXPECT_GE(parts.size(), 2u);
+      EXPECT_LE(parts.size(), 3u);
+      EXPECT_TRUE(e.ltl.starts_with("& ") || e.ltl.starts_with("| ")) << e.ltl;
+      // Every part is one of the 15 patterns, and its pattern appears once.
+      for (const auto& t : parts) EXPECT_TRUE(ltl::pattern_from_name(t)) << t;
+      EXPECT_EQ(std::set<std::string>(parts.begin(), parts.end()).size(), parts.size());
+    }
+  }
+  EXPECT_GT(composed, 1000);
+}
+
+TEST(synthetic, matches_the_dataset_formulas_letter_for_letter) {
+  // With the CSV's letters in order, every (pattern, n) of the CSV gets the CSV's formula.
+  std::ifstream in(std::string(L2L_SHARED_DIR) +
+                   "/data/lang2ltl_lifted/symbolic_batch12_noperm.csv");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const auto csv = parse_lifted_csv(ss.str());
+  ASSERT_TRUE(csv.ok());
+  std::map<std::pair<std::string, int>, std::string> want;
+  for (const auto& e : csv.value) want[{e.pattern_type, num_props(e)}] = e.ltl;
+  ASSERT_EQ(want.size(), 48u);
+  synth_options o;
+  o.letters = {"a", "b", "c", "d", "h"};
+  o.letters_in_order = true;
+  const synthesizer gen(o);
+  std::mt19937_64 rng(3);
+  for (const auto& [key, ltl] : want) {
+    const auto p = ltl::pattern_from_name(key.first);
+    ASSERT_TRUE(p);
+    const auto e = gen.sample_pattern(*p, key.second, rng);
+    EXPECT_EQ(e.ltl, ltl) << key.first << " " << key.second << ": " << e.utterance;
+  }
+}
+
+TEST(synthetic, is_reproducible_per_seed) {
+  synth_options o;
+  o.composition_rate = 0.2;
+  const synthesizer gen(o);
+  const auto a = gen.generate(500, 42);
+  const auto b = synthesizer(o).generate(500, 42);
+  const auto c = gen.generate(500, 43);
+  ASSERT_EQ(a.size(), b.size());
+  int differ = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].utterance, b[i].utterance);
+    EXPECT_EQ(a[i].ltl, b[i].ltl);
+    differ += a[i].utterance != c[i].utterance;
+  }
+  EXPECT_GT(differ, 400);
+}
+
+TEST(synthetic, never_produces_excluded_pairs_or_types) {
+  synth_options o;
+  o.composition_rate = 0.3;
+  o.exclude_pattern_n = {{"visit", 3}, {"ordered_visit", 2}, {"upper_restricted_avoidance", 4},
+                         {"visit", 1}};
+  o.exclude_types = {"wait", "patrolling"};
+  const synthesizer gen(o);
+  EXPECT_FALSE(gen.allowed(pattern::visit, 3));
+  EXPECT_FALSE(gen.allowed(pattern::lower_restricted_avoidance, 1));  // same formula as visit 1
+  EXPECT_TRUE(gen.allowed(pattern::visit, 2));
+  std::mt19937_64 rng(5);
+  std::set<std::string> types;
+  for (int i = 0; i < 20000; ++i) {
+    const auto e = gen.sample(rng);
+    ASSERT_NE(e.ltl, "F a");
+    for (const auto& t : pattern_labels(e.pattern_type)) types.insert(t);
+    if (e.pattern_type.find('+') != std::string::npos) continue;
+    const int n = num_props(e);
+    ASSERT_FALSE(o.exclude_types.contains(e.pattern_type)) << e.utterance;
+    ASSERT_FALSE(o.exclude_pattern_n.contains({e.pattern_type, n})) << e.utterance;
+    ASSERT_FALSE(e.pattern_type == "lower_restricted_avoidance" && n == 1);
+  }
+  EXPECT_FALSE(types.contains("wait"));
+  EXPECT_FALSE(types.contains("patrolling"));
+  EXPECT_EQ(types.size(), 13u);
+  // Everything excluded is an error.
+  synth_options none;
+  none.only_types = {"wait"};
+  none.exclude_types = {"wait"};
+  EXPECT_THROW(synthesizer{none}, std::invalid_argument);
+}
+
+TEST(synthetic, respects_a_splits_holdout) {
+  std::ifstream in(std::string(L2L_SHARED_DIR) +
+                   "/data/lang2ltl_lifted/symbolic_batch12_noperm.csv");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const auto csv = parse_lifted_csv(ss.str()).value;
+  std::ifstream gz(std::string(L2L_SHARED_DIR) +
+                       "/data/lang2ltl_lifted/splits/ltl_formula_9_42_fold0.test.tsv.gz",
+                   std::ios::binary);
+  std::stringstream gs;
+  gs << gz.rdbuf();
+  const auto test = parse_split_tsv(gunzip(gs.str())).value;
+  const auto h = held_out_by(csv, test);
+  ASSERT_FALSE(h.pattern_n.empty());
+  synth_options o;
+  o.composition_rate = 0.3;
+  exclude_held_out(o, h);
+  const synthesizer gen(o);
+  std::set<std::string> held_formulas;
+  for (const auto& r : test) held_formulas.insert(csv[static_cast<std::size_t>(r.csv_row)].ltl);
+  std::mt19937_64 rng(9);
+  for (int i = 0; i < 20000; ++i) {
+    const auto e = gen.sample(rng);
+    if (e.pattern_type.find('+') == std::string::npos) {
+      ASSERT_FALSE(h.excludes(e.pattern_type, num_props(e))) << e.pattern_type;
+    } else {
+      for (const auto& t : pattern_labels(e.pattern_type)) ASSERT_FALSE(h.pattern_types.contains(t));
+    }
+  }
+  // Letters-in-order instances of every allowed pair avoid every held-out formula.
+  synth_options ordered = o;
+  ordered.letters_in_order = true;
+  const synthesizer gen2(ordered);
+  for (const auto& [p, n] : gen2.allowed_pairs()) {
+    if (n > 5) continue;
+    EXPECT_FALSE(held_formulas.contains(gen2.sample_pattern(p, n, rng).ltl))
+        << ltl::pattern_name(p) << " " << n;
+  }
+}
+
+TEST(synthetic, restricts_letters_and_counts_surface_forms) {
+  synth_options o;
+  o.letters = {"k", "l", "z"};
+  o.max_props = 3;
+  const synthesizer gen(o);
+  std::mt19937_64 rng(1);
+  for (int i = 0; i < 2000; ++i) {
+    const auto e = gen.sample(rng);
+    for (const auto& p : e.props) EXPECT_TRUE(p == "k" || p == "l" || p == "z") << p;
+  }
+  for (pattern p : ltl::all_patterns()) {
+    if (!ltl::in_paper_dataset(p)) continue;
+    const int n = counted(p) ? 3 : 2;
+    const auto sc = gen.count_surface_forms(p, n, 300);
+    EXPECT_GT(sc.derivations, 1000.0) << ltl::pattern_name(p);
+    EXPECT_GT(sc.distinct_sampled, 100u) << ltl::pattern_name(p);
+    EXPECT_LE(static_cast<double>(sc.distinct_sampled), sc.derivations);
+  }
+}
+
+TEST(jsonl, round_trips_and_names_bad_lines) {
+  record r;
+  r.text = "go to the \"red\" door then b";
+  r.ltl = "F & door F b";
+  r.lifted_text = "go to a then b";
+  r.lifted_ltl = "F & a F b";
+  r.pattern_type = "sequenced_visit";
+  r.props = {"a", "b"};
+  r.spans = {{6, 20, "a"}};
+  r.groundings = {{"a", "door"}, {"b", "b"}};
+  r.source = "test";
+  r.csv_row = 4;
+  const auto line = to_json_line(r);
+  EXPECT_EQ(line.find('\n'), std::string::npos);
+  const auto back = parse_json_line(line);
+  ASSERT_TRUE(back.ok()) << back.message();
+  EXPECT_EQ(back.value, r);
+  const std::string text = line + "\n\n{\"text\": \"x\"}\nnot json\n" + line + "\n" +
+                           "{\"text\":\"ab\",\"ltl\":\"F a\",\"spans\":[{\"begin\":1,\"end\":9}]}\n";
+  const auto all = parse_jsonl(text);
+  EXPECT_EQ(all.value.size(), 2u);
+  ASSERT_EQ(all.errors.size(), 3u) << all.message();
+  EXPECT_EQ(all.errors[0].where.line, 3u);
+  EXPECT_EQ(all.errors[1].where.line, 4u);
+  EXPECT_EQ(all.errors[2].where.line, 6u);
+  const auto lifted = to_lifted_example(back.value);
+  EXPECT_EQ(lifted.utterance, "go to a then b");
+  EXPECT_EQ(pattern_labels("visit+global_avoidance"),
+            (std::vector<std::string>{"visit", "global_avoidance"}));
+}
+
+}  // namespace
+}  // namespace lang2ltl::data
