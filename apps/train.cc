@@ -1,13 +1,93 @@
 // SPDX-License-Identifier: MIT
-// `lang2ltl train`: not implemented yet (see the open issues).
+// `lang2ltl train`: trains the lifted translator (training/, built with -DL2L_TRAINING=ON).
+// `train lifted [--split NAME]` trains and exports models/lifted_{default,NAME}.l2lw;
+// `train tiny-fixture DIR` writes the parity test's fixture.
+#include <iostream>
+
 #include "commands.hh"
+#ifdef L2L_HAVE_TRAINING
+#  include "training/train_lifted.hh"
+#endif
 
 namespace lang2ltl::apps {
 
+namespace {
+
+struct train_args {
+  std::string split, out, work, data, fixture_dir, style = "macro";
+  bool resume = false, no_progress = false;
+  int threads = 1, epochs = 10, batch = 64, compositions = 1500, repeat = 2;
+  unsigned long seed = 1;
+};
+
+#ifndef L2L_HAVE_TRAINING
+[[noreturn]] void no_training() {
+  throw usage_error(
+      "train: this build has no training code; configure with -DL2L_TRAINING=ON (needs "
+      "libtorch-dev, see docs/training.md)");
+}
+#endif
+
+}  // namespace
+
 command add_train(CLI::App& root) {
   command c;
-  c.app = root.add_subcommand("train", "(not implemented yet)");
-  c.run = []() -> int { throw usage_error("train: not implemented yet"); };
+  auto args = std::make_shared<train_args>();
+  c.app = root.add_subcommand("train", "Train the learned components (needs a training build)");
+  c.app->require_subcommand(1);
+  auto* lifted = c.app->add_subcommand(
+      "lifted",
+      "Train the lifted translator on the human lifted data plus synthetic variants, and export "
+      "it to models/lifted_default.l2lw (or models/lifted_SPLIT.l2lw with --split)");
+  lifted->add_option("--split", args->split,
+                     "train on this split's training set only (e.g. utt_0.2_0); held-out "
+                     "patterns are kept out of the synthetic data too");
+  lifted->add_option("--out", args->out, "the weights file to write");
+  lifted->add_option("--work", args->work, "checkpoint folder (default build-train/NAME)");
+  lifted->add_option("--data", args->data, "the shared data folder (default ../shared/data)");
+  lifted->add_option("--threads", args->threads, "intra-op threads")->check(CLI::Range(1, 64));
+  lifted->add_option("--epochs", args->epochs, "epochs")->check(CLI::Range(1, 1000));
+  lifted->add_option("--batch", args->batch, "batch size")->check(CLI::Range(1, 4096));
+  lifted->add_option("--seed", args->seed, "random seed");
+  lifted->add_option("--compositions", args->compositions, "synthetic and/or compositions");
+  lifted->add_option("--repeat", args->repeat, "copies of each human row per epoch");
+  lifted->add_option("--target", args->style, "program style: macro or raw")
+      ->check(CLI::IsMember({"macro", "raw"}));
+  lifted->add_flag("--resume", args->resume, "continue from the checkpoint in --work");
+  lifted->add_flag("--no-progress", args->no_progress, "no progress bar");
+  auto* fixture = c.app->add_subcommand(
+      "tiny-fixture", "Write the parity test's tiny random model and libtorch's logits");
+  fixture->add_option("dir", args->fixture_dir, "output folder (tests/data/tiny_model)")->required();
+  c.run = [args, lifted, fixture]() -> int {
+#ifdef L2L_HAVE_TRAINING
+    if (fixture->parsed()) {
+      training::write_tiny_fixture(args->fixture_dir);
+      std::cout << "wrote " << args->fixture_dir << "/tiny.l2lw and logits.txt\n";
+      return exit_ok;
+    }
+    training::train_options o;
+    const std::string name = args->split.empty() ? "default" : args->split;
+    o.data_dir = args->data.empty() ? project_home() + "/../shared/data" : args->data;
+    o.split = args->split;
+    o.out = args->out.empty() ? project_home() + "/models/lifted_" + name + ".l2lw" : args->out;
+    o.work_dir = args->work.empty() ? project_home() + "/build-train/" + name : args->work;
+    o.resume = args->resume;
+    o.threads = args->threads;
+    o.epochs = args->epochs;
+    o.batch = args->batch;
+    o.seed = args->seed;
+    o.compositions = args->compositions;
+    o.human_repeat = args->repeat;
+    o.style = args->style == "raw" ? nlp::target_style::raw : nlp::target_style::macro;
+    o.progress = !args->no_progress;
+    return training::train_lifted(o, std::cerr);
+#else
+    (void)args;
+    (void)lifted;
+    (void)fixture;
+    no_training();
+#endif
+  };
   return c;
 }
 

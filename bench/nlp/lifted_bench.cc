@@ -1,0 +1,72 @@
+// SPDX-License-Identifier: MIT
+// The lifted translator's speed: model load, one command on one core (with p50 / p99 over the
+// utt_0.2_0 test commands as counters), and batch throughput on 2 threads.
+//   bench_nlp --benchmark_filter=Lifted
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <fstream>
+#include <sstream>
+
+#include "lang2ltl/data/splits.hh"
+#include "lang2ltl/nlp/lifted_translator.hh"
+
+namespace {
+
+using namespace lang2ltl;
+
+const std::string model_path = std::string(L2L_SOURCE_DIR) + "/models/lifted_default.l2lw";
+
+std::vector<std::string> commands() {
+  std::ifstream in(std::string(L2L_SHARED_DIR) +
+                       "/data/lang2ltl_lifted/splits/utt_0.2_0.test.tsv.gz",
+                   std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  auto rows = data::parse_split_tsv(data::gunzip(s.str()));
+  std::vector<std::string> out;
+  for (const auto& r : rows.value) out.push_back(r.utterance);
+  return out;
+}
+
+void BM_LiftedLoad(benchmark::State& state) {
+  for (auto _ : state) {
+    auto t = nlp::load_lifted_translator(model_path);
+    benchmark::DoNotOptimize(t);
+  }
+}
+BENCHMARK(BM_LiftedLoad)->Unit(benchmark::kMillisecond);
+
+void BM_LiftedOneCommand(benchmark::State& state) {
+  auto t = nlp::load_lifted_translator(model_path);
+  auto cmds = commands();
+  const nlp::decode_options opt{.beam = static_cast<int>(state.range(0))};
+  std::vector<double> us;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    auto t0 = std::chrono::steady_clock::now();
+    auto r = t.translate(cmds[i++ % cmds.size()], opt);
+    benchmark::DoNotOptimize(r);
+    us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+  }
+  std::sort(us.begin(), us.end());
+  state.counters["p50_us"] = us[us.size() / 2];
+  state.counters["p99_us"] = us[std::min(us.size() - 1, us.size() * 99 / 100)];
+}
+BENCHMARK(BM_LiftedOneCommand)->Arg(1)->Arg(4)->Unit(benchmark::kMicrosecond)->MinTime(3.0);
+
+void BM_LiftedBatch(benchmark::State& state) {
+  auto t = nlp::load_lifted_translator(model_path);
+  auto all = commands();
+  std::vector<std::string> cmds(all.begin(), all.begin() + std::min<std::size_t>(2000, all.size()));
+  for (auto _ : state) {
+    auto r = t.translate_batch(cmds, static_cast<unsigned>(state.range(0)));
+    benchmark::DoNotOptimize(r);
+  }
+  state.counters["commands_per_s"] = benchmark::Counter(
+      static_cast<double>(cmds.size() * state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_LiftedBatch)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace

@@ -1,0 +1,77 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// \file
+/// The lean forward pass of the lifted translator's network (model stage): a bidirectional GRU
+/// encoder and a GRU decoder with Luong ("general") attention, over weights exported by the
+/// libtorch trainer (training/). No libtorch here: Eigen kernels in the .cc only. Entry point:
+/// `seq2seq::encode` then `seq2seq::step` per output token. The tensor table is in
+/// docs/formats/weights.md and mirrored by training/lifted_model.hh.
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "lang2ltl/model/weights.hh"
+
+namespace lang2ltl::model {
+
+/// Sizes of the network, read from the weights' metadata.
+struct seq2seq_config {
+  int vocab_in = 0;
+  int vocab_out = 0;
+  int emb = 0;         ///< embedding size (source and target)
+  int enc_hidden = 0;  ///< per direction
+  int enc_layers = 1;
+  int dec_hidden = 0;
+  int dec_layers = 1;
+};
+
+/// Reads the configuration from metadata keys vocab_in, vocab_out, emb, enc_hidden, enc_layers,
+/// dec_hidden, dec_layers.
+seq2seq_config read_seq2seq_config(const weights& w);
+
+/// A source sentence after the encoder: the attention memory and the decoder's first state.
+struct encoded_source {
+  int length = 0;
+  std::vector<float> memory;  ///< length x (2 * enc_hidden), row-major
+};
+
+/// One hypothesis' decoder state (dec_layers x dec_hidden).
+struct decoder_state {
+  std::vector<float> h;
+};
+
+/// Immutable after construction; `encode` and `step` are safe to call from several threads.
+class seq2seq {
+ public:
+  /// Checks every tensor's shape; throws error{kind::model} on a mismatch.
+  explicit seq2seq(std::shared_ptr<const weights> w);
+
+  const seq2seq_config& config() const noexcept { return cfg_; }
+
+  /// Runs the encoder over source ids (at least one); returns the memory and sets `start` to
+  /// the decoder's initial state.
+  encoded_source encode(std::span<const std::int32_t> source, decoder_state& start) const;
+
+  /// Feeds `token` to the decoder: updates `state` and writes vocab_out logits.
+  void step(const encoded_source& src, decoder_state& state, std::int32_t token,
+            std::span<float> logits) const;
+
+ private:
+  struct gru_layer {
+    const float *w_ih, *w_hh, *b_ih, *b_hh;
+    int in, hidden;
+  };
+  std::shared_ptr<const weights> w_;
+  seq2seq_config cfg_;
+  const float* emb_in_ = nullptr;
+  const float* emb_out_ = nullptr;
+  std::vector<gru_layer> enc_fwd_, enc_bwd_, dec_;
+  const float *bridge_w_ = nullptr, *bridge_b_ = nullptr;
+  const float *attn_w_ = nullptr;
+  const float *comb_w_ = nullptr, *comb_b_ = nullptr;
+  const float *out_w_ = nullptr, *out_b_ = nullptr;
+};
+
+}  // namespace lang2ltl::model

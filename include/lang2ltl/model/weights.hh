@@ -1,0 +1,58 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// \file
+/// Model weights (model stage): named float32 tensors plus string metadata (configuration,
+/// vocabularies), in the project's own binary format (docs/formats/weights.md). Written by the
+/// libtorch trainer, read by the lean inference path. Entry points: `load_weights`,
+/// `parse_weights`, `serialize_weights`.
+
+#include <cstdint>
+#include <map>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace lang2ltl::model {
+
+/// The format version `serialize_weights` writes; `parse_weights` reads versions 1..this.
+inline constexpr std::uint32_t weights_format_version = 1;
+
+/// A dense row-major float32 tensor.
+struct tensor {
+  std::vector<std::int64_t> shape;
+  std::vector<float> data;
+
+  std::int64_t numel() const noexcept;
+  std::int64_t dim(std::size_t i) const { return shape.at(i); }
+};
+
+/// A model file's content.
+struct weights {
+  std::map<std::string, std::string> meta;
+  std::map<std::string, tensor> tensors;
+
+  /// The tensor called `name`, checked to have `shape`; throws error{kind::model} otherwise.
+  const tensor& at(const std::string& name, std::span<const std::int64_t> shape) const;
+  /// Metadata value; throws error{kind::model} when absent.
+  const std::string& meta_at(const std::string& key) const;
+  /// Integer metadata value; throws error{kind::model} when absent or not a number.
+  int meta_int(const std::string& key) const;
+  /// Sum of the tensors' element counts.
+  std::int64_t num_parameters() const noexcept;
+};
+
+/// Reads a weights file's bytes; throws error{kind::model} on a bad magic, an unknown version,
+/// or truncated data.
+weights parse_weights(std::string_view bytes);
+
+/// The file bytes for `w` (little-endian, version `weights_format_version`).
+std::string serialize_weights(const weights& w);
+
+/// Reads and parses a weights file; throws error{kind::io} when it cannot be read.
+weights load_weights(const std::string& path);
+
+/// Writes `serialize_weights(w)` to `path`; throws error{kind::io} on failure.
+void save_weights(const weights& w, const std::string& path);
+
+}  // namespace lang2ltl::model

@@ -1,0 +1,35 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// \file
+/// Type-constrained decoding of the lifted translator's programs (nlp stage): greedy or beam
+/// search over `model::seq2seq`, where `program_grammar` masks every token that could not lead
+/// to a complete program within the length bound, so only well-formed programs come out.
+/// Entry point: `decode_program`.
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "lang2ltl/model/seq2seq.hh"
+
+namespace lang2ltl::nlp {
+
+struct decode_options {
+  int beam = 1;          ///< 1: greedy
+  int max_length = 96;   ///< most program tokens (bounds the formula's depth too)
+};
+
+/// A decoded program (token ids without <s> / </s>) and its log-probability under the model
+/// renormalized over the tokens the grammar allowed at each step.
+struct decoded_program {
+  std::vector<std::int32_t> tokens;
+  float log_prob = 0;
+};
+
+/// Decodes one source sentence. `n_slots`/`n_counts`: the slot and count tokens its command
+/// offers. Always returns a complete program.
+/// \pre `source` is not empty; `options.max_length` >= 2.
+decoded_program decode_program(const model::seq2seq& net, std::span<const std::int32_t> source,
+                               int n_slots, int n_counts, const decode_options& options = {});
+
+}  // namespace lang2ltl::nlp

@@ -1,0 +1,59 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// \file
+/// The lifted translator (nlp stage): lifted English ("go to a then b but never c") -> lifted
+/// LTL in LBT ("& F & a F b G ! c"), letters preserved. Tokenizer + seq2seq network + grammar-
+/// constrained decoding + program expansion. Entry points: `load_lifted_translator`, then
+/// `translate` / `translate_lifted` / `translate_batch`. Immutable and thread-safe once built.
+
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "lang2ltl/model/seq2seq.hh"
+#include "lang2ltl/model/weights.hh"
+#include "lang2ltl/nlp/decode.hh"
+#include "lang2ltl/nlp/tokenizer.hh"
+
+namespace lang2ltl::nlp {
+
+/// One translation with what produced it.
+struct lifted_translation {
+  std::string ltl;                   ///< lifted formula, LBT
+  std::vector<std::string> program;  ///< the decoded program (tokens)
+  float log_prob = 0;                ///< the program's (grammar-renormalized) log-probability
+};
+
+class lifted_translator {
+ public:
+  /// Checks that `w` is a lifted-translator model (metadata, vocabularies, tensor shapes);
+  /// throws error{kind::model} otherwise.
+  explicit lifted_translator(std::shared_ptr<const model::weights> w);
+
+  lifted_translation translate(std::string_view command, const decode_options& options = {}) const;
+
+  /// The formula only: the plain callable the evaluation harness uses.
+  std::string translate_lifted(std::string_view command) const { return translate(command).ltl; }
+
+  /// Translates every command on up to `threads` threads (0: hardware concurrency); results in
+  /// input order.
+  std::vector<lifted_translation> translate_batch(std::span<const std::string> commands,
+                                                  unsigned threads = 0,
+                                                  const decode_options& options = {}) const;
+
+  const model::weights& weights() const noexcept { return *w_; }
+  const vocabulary& source_vocabulary() const noexcept { return vocab_; }
+
+ private:
+  std::shared_ptr<const model::weights> w_;
+  model::seq2seq net_;
+  vocabulary vocab_;
+};
+
+/// Reads a model file (docs/formats/weights.md) and builds the translator. Throws
+/// error{kind::io} when the file cannot be read, error{kind::model} when it is not a model.
+lifted_translator load_lifted_translator(const std::string& path);
+
+}  // namespace lang2ltl::nlp

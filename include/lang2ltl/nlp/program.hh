@@ -1,0 +1,91 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// \file
+/// The lifted translator's output language (nlp stage): a prefix program over pattern macros
+/// (`visit @0 @1 ;`, `upper_restricted_avoidance @0 #1`), raw LTL operators (`& | ! X F G U W M
+/// R i e`), slot tokens and count tokens. `program_grammar` is the automaton that constrains
+/// decoding to complete programs; `expand_program` turns one into dataset-exact LBT.
+/// docs/training.md describes the language.
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "lang2ltl/core/error.hh"
+#include "lang2ltl/nlp/tokenizer.hh"
+
+namespace lang2ltl::nlp {
+
+/// The fixed output vocabulary, in id order: <pad> <s> </s>, the operators, @0..@15, #1..#8,
+/// =1..=5 (literal counts), ";" (end of a macro's place list), then the 15 macro names.
+std::span<const std::string_view> program_tokens() noexcept;
+
+/// Id of a program token; -1 if it is not one.
+std::int32_t program_token_id(std::string_view token) noexcept;
+
+inline constexpr std::int32_t program_pad = 0;
+inline constexpr std::int32_t program_bos = 1;
+inline constexpr std::int32_t program_eos = 2;
+
+/// The 15 pattern names of the dataset (also the macro tokens).
+std::span<const std::string_view> pattern_names() noexcept;
+
+/// The LBT formula of one pattern instance, exactly as the dataset writes it. `props` are the
+/// places (one for restricted avoidances), `count` the visit count of restricted avoidances.
+/// Throws std::invalid_argument on an unknown pattern or a wrong number of places.
+std::string expand_pattern(std::string_view pattern, std::span<const std::string> props,
+                           int count = 0);
+
+/// The type-constraining automaton: which program token may come next so that the program can
+/// still be completed within `max_length` tokens (which also bounds its depth).
+class program_grammar {
+ public:
+  /// `n_slots` / `n_counts`: the slot and count tokens the command offers (a command without
+  /// placeholders still offers @0).
+  program_grammar(int n_slots, int n_counts, int max_length = 96);
+
+  bool allows(std::int32_t token) const;
+  /// Appends an allowed token; throws std::invalid_argument for a token `allows` rejects.
+  void push(std::int32_t token);
+  /// True when the program is complete (then only </s> is allowed).
+  bool complete() const noexcept { return stack_.empty(); }
+  int length() const noexcept { return length_; }
+
+ private:
+  enum class need : std::uint8_t { expr, slot, count, list };
+  struct frame {
+    need what;
+    int have = 0;  // places so far (list)
+    int min = 0;   // least places (list)
+  };
+  int min_completion(const std::vector<frame>& st) const;
+
+  std::vector<frame> stack_;
+  int n_slots_, n_counts_, max_length_, length_ = 0;
+  bool finished_ = false;
+};
+
+/// Expands a complete program (token strings, without <s> / </s>) to LBT, slot @i becoming
+/// `cmd.letters[i]` and count #i `cmd.counts[i-1]`. Diagnostics for incomplete or ill-typed
+/// programs (never produced by constrained decoding).
+parsed<std::string> expand_program(std::span<const std::string> program,
+                                   const tokenized_command& cmd);
+
+/// How training targets are written.
+enum class target_style : std::uint8_t {
+  macro,  ///< a macro wherever a subformula is a pattern instance, raw operators elsewhere
+  raw,    ///< raw operators only (counts cannot be lifted)
+};
+
+/// The program for a gold LBT formula over the command's letters, or nothing when the formula
+/// uses a letter the command does not mention or a count it cannot express. `hint` (a pattern
+/// name) is tried first when several macros fit a subformula (e.g. `F a`).
+std::optional<std::vector<std::string>> program_for_formula(std::string_view ltl,
+                                                            const tokenized_command& cmd,
+                                                            target_style style,
+                                                            std::string_view hint = {});
+
+}  // namespace lang2ltl::nlp

@@ -1,0 +1,172 @@
+// SPDX-License-Identifier: MIT
+#include "lang2ltl/model/weights.hh"
+
+#include <bit>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "lang2ltl/core/error.hh"
+
+namespace lang2ltl::model {
+
+static_assert(std::endian::native == std::endian::little, "the weights format is little-endian");
+
+namespace {
+
+constexpr char magic_[4] = {'L', '2', 'L', 'W'};
+
+[[noreturn]] void report_model_error(const std::string& what) {
+  throw error(error::kind::model, "weights: " + what);
+}
+
+struct reader {
+  std::string_view b;
+  std::size_t pos = 0;
+
+  void need(std::size_t n) const {
+    if (b.size() - pos < n) report_model_error("truncated file");
+  }
+  std::uint32_t u32() {
+    need(4);
+    std::uint32_t v;
+    std::memcpy(&v, b.data() + pos, 4);
+    pos += 4;
+    return v;
+  }
+  std::string str() {
+    auto n = u32();
+    need(n);
+    std::string s(b.substr(pos, n));
+    pos += n;
+    return s;
+  }
+};
+
+void put_u32(std::string& out, std::uint32_t v) {
+  char buf[4];
+  std::memcpy(buf, &v, 4);
+  out.append(buf, 4);
+}
+
+void put_str(std::string& out, std::string_view s) {
+  put_u32(out, static_cast<std::uint32_t>(s.size()));
+  out.append(s);
+}
+
+}  // namespace
+
+std::int64_t tensor::numel() const noexcept {
+  std::int64_t n = 1;
+  for (auto d : shape) n *= d;
+  return n;
+}
+
+const tensor& weights::at(const std::string& name, std::span<const std::int64_t> shape) const {
+  auto it = tensors.find(name);
+  if (it == tensors.end()) report_model_error("missing tensor '" + name + "'");
+  if (!std::equal(shape.begin(), shape.end(), it->second.shape.begin(), it->second.shape.end())) {
+    std::string want, got;
+    for (auto d : shape) want += std::to_string(d) + " ";
+    for (auto d : it->second.shape) got += std::to_string(d) + " ";
+    report_model_error("tensor '" + name + "' has shape [" + got + "], expected [" + want + "]");
+  }
+  return it->second;
+}
+
+const std::string& weights::meta_at(const std::string& key) const {
+  auto it = meta.find(key);
+  if (it == meta.end()) report_model_error("missing metadata '" + key + "'");
+  return it->second;
+}
+
+int weights::meta_int(const std::string& key) const {
+  const auto& v = meta_at(key);
+  try {
+    std::size_t used = 0;
+    int x = std::stoi(v, &used);
+    if (used == v.size()) return x;
+  } catch (const std::exception&) {
+  }
+  report_model_error("metadata '" + key + "' is not an integer: " + v);
+}
+
+std::int64_t weights::num_parameters() const noexcept {
+  std::int64_t n = 0;
+  for (const auto& [k, t] : tensors) n += t.numel();
+  return n;
+}
+
+weights parse_weights(std::string_view bytes) {
+  reader r{bytes};
+  r.need(4);
+  if (std::memcmp(bytes.data(), magic_, 4) != 0) report_model_error("not a lang2ltl weights file");
+  r.pos = 4;
+  auto version = r.u32();
+  if (version < 1 || version > weights_format_version)
+    report_model_error("unsupported format_version " + std::to_string(version));
+  weights w;
+  auto n_meta = r.u32();
+  for (std::uint32_t i = 0; i < n_meta; ++i) {
+    auto k = r.str();
+    w.meta[k] = r.str();
+  }
+  auto n_tensors = r.u32();
+  for (std::uint32_t i = 0; i < n_tensors; ++i) {
+    auto name = r.str();
+    auto ndim = r.u32();
+    if (ndim > 8) report_model_error("tensor '" + name + "' has too many dimensions");
+    tensor t;
+    for (std::uint32_t d = 0; d < ndim; ++d) t.shape.push_back(r.u32());
+    auto dtype = r.u32();
+    if (dtype != 0) report_model_error("tensor '" + name + "': unknown dtype");
+    auto n = static_cast<std::size_t>(t.numel());
+    r.need(n * 4);
+    t.data.resize(n);
+    std::memcpy(t.data.data(), bytes.data() + r.pos, n * 4);
+    r.pos += n * 4;
+    w.tensors.emplace(std::move(name), std::move(t));
+  }
+  if (r.pos != bytes.size()) report_model_error("trailing bytes after the last tensor");
+  return w;
+}
+
+std::string serialize_weights(const weights& w) {
+  std::string out(magic_, 4);
+  put_u32(out, weights_format_version);
+  put_u32(out, static_cast<std::uint32_t>(w.meta.size()));
+  for (const auto& [k, v] : w.meta) {
+    put_str(out, k);
+    put_str(out, v);
+  }
+  put_u32(out, static_cast<std::uint32_t>(w.tensors.size()));
+  for (const auto& [name, t] : w.tensors) {
+    put_str(out, name);
+    put_u32(out, static_cast<std::uint32_t>(t.shape.size()));
+    for (auto d : t.shape) put_u32(out, static_cast<std::uint32_t>(d));
+    put_u32(out, 0);
+    out.append(reinterpret_cast<const char*>(t.data.data()), t.data.size() * 4);
+  }
+  return out;
+}
+
+weights load_weights(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw error(error::kind::io, "cannot open model file '" + path + "'");
+  std::ostringstream s;
+  s << in.rdbuf();
+  try {
+    return parse_weights(s.str());
+  } catch (const error& e) {
+    throw error(e.which(), path + ": " + e.what());
+  }
+}
+
+void save_weights(const weights& w, const std::string& path) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  auto bytes = serialize_weights(w);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  if (!out) throw error(error::kind::io, "cannot write model file '" + path + "'");
+}
+
+}  // namespace lang2ltl::model

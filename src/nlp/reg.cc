@@ -1,0 +1,634 @@
+// SPDX-License-Identifier: MIT
+#include "lang2ltl/nlp/reg.hh"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <unordered_map>
+
+#include "lang2ltl/data/grounded.hh"
+
+namespace lang2ltl::nlp::reg {
+
+namespace {
+
+constexpr std::string_view k_colors[] = {
+    "red", "orange", "yellow", "green", "blue", "purple", "violet", "pink", "brown", "black",
+    "white", "grey", "gray", "silver", "beige", "tan", "navy", "cyan", "magenta", "maroon",
+    "teal", "turquoise", "golden", "gold", "ivory", "cream", "lavender", "olive", "crimson"};
+constexpr std::string_view k_materials[] = {
+    "wood", "wooden", "metal", "metallic", "steel", "glass", "plastic", "stone", "brick",
+    "concrete", "leather", "fabric", "marble", "iron", "aluminum", "aluminium", "granite",
+    "ceramic", "wool", "woolen", "cotton", "velvet", "oak", "pine", "bamboo", "wicker", "copper",
+    "brass", "chrome", "tile", "rattan", "cardboard", "paper", "rubber"};
+constexpr std::string_view k_stop[] = {
+    "the", "an", "on", "in", "at", "with", "of", "named", "called", "selling", "sells", "serving",
+    "serves", "made", "to", "near", "by", "for", "and", "or", "that", "which", "is", "are",
+    "its", "it", "this", "one", "some", "any", "&", "@", "-", "/", "s", "st", "from", "has",
+    "have", "where", "known", "as", "there", "located", "place"};
+// OpenStreetMap tags whose values describe a landmark (other tags are bookkeeping).
+constexpr std::string_view k_osm_descriptive[] = {
+    "amenity", "shop", "tourism", "leisure", "cuisine", "addr:street", "brand", "name:en",
+    "short_name", "alt_name", "official_name", "religion", "denomination", "highway", "railway",
+    "public_transport", "historic", "sport", "office", "craft", "place", "building", "operator",
+    "bus", "healthcare", "man_made", "natural", "landuse", "power", "memorial"};
+constexpr std::string_view k_osm_markers[] = {"amenity", "shop", "tourism", "leisure", "highway",
+                                              "building", "railway", "public_transport", "place",
+                                              "historic", "office", "addr:street", "source"};
+
+template <std::size_t N>
+bool in(const std::string_view (&list)[N], std::string_view w) {
+  return std::find(std::begin(list), std::end(list), w) != std::end(list);
+}
+
+bool is_word_char(unsigned char c) { return std::isalnum(c) || c >= 0x80; }
+
+/// Lower-case words: runs of letters, digits and non-ASCII bytes; apostrophes are dropped
+/// inside words ("Dunkin'" -> dunkin, "McDonald's" -> mcdonalds); everything else splits.
+std::vector<std::string> words_of(std::string_view text) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    unsigned char c = static_cast<unsigned char>(text[i]);
+    if (is_word_char(c)) {
+      cur += static_cast<char>(std::tolower(c));
+    } else if (c == '\'' && !cur.empty()) {
+      continue;
+    } else if (!cur.empty()) {
+      out.push_back(std::move(cur));
+      cur.clear();
+    }
+  }
+  if (!cur.empty()) out.push_back(std::move(cur));
+  return out;
+}
+
+std::string normalized(std::string_view text) {
+  auto ws = words_of(text);
+  std::size_t from = 0;
+  if (!ws.empty() && (ws[0] == "the" || ws[0] == "a" || ws[0] == "an")) from = 1;
+  std::string s;
+  for (std::size_t k = from; k < ws.size(); ++k) {
+    if (!s.empty()) s += ' ';
+    s += ws[k];
+  }
+  return s;
+}
+
+std::vector<std::uint32_t> trigrams(std::string_view w) {
+  std::vector<std::uint32_t> g;
+  std::string b = "^" + std::string(w) + "$";
+  for (std::size_t k = 0; k + 3 <= b.size(); ++k)
+    g.push_back(static_cast<std::uint32_t>(static_cast<unsigned char>(b[k])) << 16 |
+                static_cast<std::uint32_t>(static_cast<unsigned char>(b[k + 1])) << 8 |
+                static_cast<unsigned char>(b[k + 2]));
+  std::sort(g.begin(), g.end());
+  g.erase(std::unique(g.begin(), g.end()), g.end());
+  return g;
+}
+
+template <class A, class B>
+bool meet(const A& a, const B& b) {
+  for (auto x : a)
+    for (auto y : b)
+      if (x == y) return true;
+  return false;
+}
+
+enum word_class_kind : std::uint8_t { plain = 0, colour = 1, material = 2 };
+
+struct word_info {
+  std::string text;
+  std::vector<int> lemmas;
+  std::vector<std::uint32_t> senses, hypers;
+  std::vector<std::uint32_t> primary;  ///< the first (most frequent) senses of each lemma
+  std::vector<int> derived;
+  std::vector<std::string> forms;  ///< base forms (for lexicon-free lemma matching)
+  int vec = -1;
+  std::vector<float> v;  ///< the unit vector as floats (empty when none)
+  std::vector<std::uint32_t> grams;
+  std::uint8_t kind = plain;
+};
+
+std::string canonical_colour(std::string_view w) {
+  if (w == "gray") return "grey";
+  if (w == "golden") return "gold";
+  return std::string(w);
+}
+
+}  // namespace
+
+struct grounder::index {
+  struct lm_word {
+    std::uint32_t vocab;
+    std::uint8_t field;  ///< 0 name, 1 type, 2 attribute, 3 part of a compound
+  };
+  struct entry {
+    std::string key, proposition;
+    std::vector<std::string> names;
+    std::vector<std::string> normalized_names;
+    std::vector<std::vector<std::string>> name_tokens;  ///< lower-case rer tokens of each name
+    std::vector<lm_word> words;
+    std::vector<std::string> colours, materials, cuisines;
+    std::size_t num_name_words = 0;
+  };
+  resources res;
+  grounder_options options;
+  std::vector<entry> entries;
+  std::vector<word_info> vocab;
+  std::unordered_map<std::string, std::uint32_t> vocab_ids;
+  std::vector<std::string> cuisine_words;  ///< every cuisine word of the map
+  std::vector<std::string> streets;        ///< normalized addr:street values
+  std::vector<std::string> warnings;
+  std::vector<float> scratch;
+
+  word_info make_info(std::string_view w) const {
+    word_info x;
+    x.text = std::string(w);
+    if (in(k_colors, w)) x.kind = colour;
+    else if (in(k_materials, w)) x.kind = material;
+    if (res.lex && !res.lex->empty()) {
+      x.forms = res.lex->base_forms(w);
+      x.lemmas = res.lex->lemma_ids(w);
+      for (int id : x.lemmas) {
+        auto ss = res.lex->senses(id);
+        for (std::size_t k = 0; k < ss.size(); ++k) {
+          x.senses.push_back(ss[k]);
+          if (k < 3) x.primary.push_back(ss[k]);
+        }
+        for (auto s : res.lex->hypernyms(id)) x.hypers.push_back(s);
+        for (auto d : res.lex->derived(id)) x.derived.push_back(static_cast<int>(d));
+      }
+      for (const auto& f : x.forms)
+        for (const auto& d : res.lex->rule_derivations(f))
+          if (int id = res.lex->id_of(d); id >= 0) x.derived.push_back(id);
+    } else {
+      x.forms.push_back(x.text);
+      if (w.size() > 3 && w.back() == 's') x.forms.emplace_back(w.substr(0, w.size() - 1));
+    }
+    if (res.vectors && !res.vectors->empty()) {
+      x.vec = res.vectors->find(w);
+      if (x.vec < 0 && x.forms.size() > 1) x.vec = res.vectors->find(x.forms[1]);
+      if (x.vec >= 0) {
+        x.v.resize(res.vectors->dim());
+        res.vectors->vector(x.vec, x.v);
+      }
+    }
+    x.grams = trigrams(w);
+    return x;
+  }
+
+  std::uint32_t intern(std::string_view w) {
+    auto it = vocab_ids.find(std::string(w));
+    if (it != vocab_ids.end()) return it->second;
+    auto id = static_cast<std::uint32_t>(vocab.size());
+    vocab.push_back(make_info(w));
+    vocab_ids.emplace(std::string(w), id);
+    return id;
+  }
+
+  /// Similarity of two words, 0..1 (see the file comment of reg.hh for the evidence used).
+  double sim(const word_info& a, const word_info& b) const {
+    if (a.text == b.text) return 1.0;
+    if (meet(a.forms, b.forms)) return 1.0;
+    if (a.kind == colour || b.kind == colour)
+      return a.kind == b.kind && canonical_colour(a.text) == canonical_colour(b.text) ? 1.0 : 0.0;
+    const bool lexical = !a.lemmas.empty() && !b.lemmas.empty();
+    if (a.kind == material || b.kind == material) {
+      if (lexical && (meet(a.derived, b.lemmas) || meet(b.derived, a.lemmas))) return 0.95;
+      return 0.0;
+    }
+    double best = 0;
+    if (lexical) {
+      // Synonyms through a frequent sense of either word count fully; rare senses less.
+      if (meet(a.primary, b.senses) || meet(b.primary, a.senses)) return 0.9;
+      if (meet(a.derived, b.lemmas) || meet(b.derived, a.lemmas)) best = 0.85;
+      else if (meet(a.primary, b.hypers) || meet(b.primary, a.hypers)) best = 0.7;
+    }
+    if (!a.v.empty() && !b.v.empty()) {
+      float c = 0;
+      for (std::size_t k = 0; k < a.v.size(); ++k) c += a.v[k] * b.v[k];
+      if (c >= 0.55f) best = std::max(best, 0.45 + 0.45 * (c - 0.55) / 0.45);
+    }
+    if (a.text.size() >= 4 && b.text.size() >= 4) {
+      std::size_t common = 0;
+      for (std::size_t i = 0, j = 0; i < a.grams.size() && j < b.grams.size();) {
+        if (a.grams[i] == b.grams[j]) ++common, ++i, ++j;
+        else if (a.grams[i] < b.grams[j]) ++i;
+        else ++j;
+      }
+      double dice = 2.0 * static_cast<double>(common) /
+                    static_cast<double>(a.grams.size() + b.grams.size());
+      if (dice >= 0.5) best = std::max(best, 0.9 * dice);
+      // Compounds sharing a first part ("bookrack" ~ "bookshelf").
+      std::size_t p = 0;
+      while (p < a.text.size() && p < b.text.size() && a.text[p] == b.text[p]) ++p;
+      if (p >= 4 && p < a.text.size() && p < b.text.size()) best = std::max(best, 0.6);
+    }
+    return best;
+  }
+
+  /// A span's content words (with compound parts when a word is unknown).
+  std::vector<word_info> content(std::string_view text) const {
+    auto ws = words_of(text);
+    std::vector<word_info> out;
+    for (std::size_t k = 0; k < ws.size(); ++k) {
+      const std::string& w = ws[k];
+      if (w == "a" && k + 1 < ws.size()) continue;  // article, not a designator ("desk A")
+      if (in(k_stop, w)) continue;
+      out.push_back(make_info(w));
+      const word_info& x = out.back();
+      if (x.lemmas.empty() && x.vec < 0 && res.lex && w.size() >= 6) {
+        // Unknown compound: split into two known words ("bookrack" -> book + rack).
+        for (std::size_t cut = 3; cut + 3 <= w.size(); ++cut) {
+          std::string l = w.substr(0, cut), r = w.substr(cut);
+          if (res.lex->is_lemma(l) && res.lex->is_lemma(r)) {
+            out.push_back(make_info(l));
+            out.push_back(make_info(r));
+            break;
+          }
+        }
+      }
+    }
+    return out;
+  }
+};
+
+grounder::grounder(const maps::semantic_map& map, resources res, grounder_options options)
+    : index_(std::make_unique<index>()) {
+  index& ix = *index_;
+  ix.res = std::move(res);
+  ix.options = options;
+  if (!ix.res.lex || ix.res.lex->empty())
+    ix.warnings.push_back("no lexicon: grounding runs without WordNet synonyms and derivations");
+  if (!ix.res.vectors || ix.res.vectors->empty())
+    ix.warnings.push_back("no word vectors: grounding runs without vector similarity");
+  ix.entries.reserve(map.num_landmarks());
+  std::uint32_t li = 0;
+  for (const auto& l : map.landmarks()) {
+    index::entry e;
+    e.key = l.key;
+    e.proposition = l.proposition;
+    auto d = data::describe_landmark(l);
+    e.names.push_back(l.key);
+    for (const auto& a : d.alt_names) e.names.push_back(a);
+    for (const auto& n : e.names) {
+      e.normalized_names.push_back(normalized(n));
+      std::vector<std::string> seq;
+      bool content = false;
+      for (auto t : rer::tokenize(n)) {
+        std::string w(n.substr(t.begin, t.end - t.begin));
+        for (char& c : w) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        content |= !in(k_stop, w) && w != "a";
+        seq.push_back(std::move(w));
+      }
+      if (!content) seq.clear();
+      e.name_tokens.push_back(std::move(seq));
+    }
+    auto add_words = [&](std::string_view text, std::uint8_t field) {
+      for (const auto& w : words_of(text)) {
+        if (in(k_stop, w)) continue;
+        auto id = ix.intern(w);
+        bool dup = false;
+        for (auto& x : e.words)
+          if (x.vocab == id) {
+            x.field = std::min(x.field, field);
+            dup = true;
+          }
+        if (!dup) e.words.push_back({id, field});
+        if (field == 0) ++e.num_name_words;
+        // Compounds also match by their parts ("bookshelf" -> book, shelf).
+        if (w.size() >= 6 && ix.res.lex)
+          for (std::size_t cut = 3; cut + 3 <= w.size(); ++cut) {
+            std::string l = w.substr(0, cut), r = w.substr(cut);
+            if (ix.res.lex->is_lemma(l) && ix.res.lex->is_lemma(r)) {
+              for (const auto& part : {l, r}) {
+                auto pid = ix.intern(part);
+                if (std::none_of(e.words.begin(), e.words.end(), [&](const index::lm_word& x) { return x.vocab == pid; }))
+                  e.words.push_back({pid, 3});
+              }
+              break;
+            }
+          }
+      }
+    };
+    for (const auto& n : e.names) add_words(n, 0);
+    add_words(d.type, 1);
+    bool osm = false;
+    for (const auto& [k, v] : l.attributes) osm |= in(k_osm_markers, k);
+    for (const auto& [k, v] : l.attributes) {
+      if (osm && !in(k_osm_descriptive, k)) continue;
+      if (v == "yes" || v == "no" || v == "none") {
+        if (k == "bus" && v == "yes") add_words("bus", 2);
+        continue;
+      }
+      std::string value = v;
+      std::replace(value.begin(), value.end(), '_', ' ');
+      std::replace(value.begin(), value.end(), ';', ' ');
+      add_words(value, 2);
+      if (!osm && k != "color" && k != "colour" && k != "material" && k != "location" &&
+          k != "brand")
+        add_words(k, 2);
+      for (const auto& w : words_of(value)) {
+        if (in(k_colors, w)) e.colours.push_back(canonical_colour(w));
+        if (in(k_materials, w)) e.materials.push_back(w);
+        if (k == "addr:street") {
+          auto ns = normalized(v);
+          if (std::find(ix.streets.begin(), ix.streets.end(), ns) == ix.streets.end()) ix.streets.push_back(ns);
+        }
+        if (k == "cuisine") {
+          e.cuisines.push_back(w);
+          if (std::find(ix.cuisine_words.begin(), ix.cuisine_words.end(), w) == ix.cuisine_words.end())
+            ix.cuisine_words.push_back(w);
+        }
+      }
+    }
+    (void)li++;
+    ix.entries.push_back(std::move(e));
+  }
+}
+
+grounder::~grounder() = default;
+grounder::grounder(grounder&&) noexcept = default;
+grounder& grounder::operator=(grounder&&) noexcept = default;
+
+std::size_t grounder::num_landmarks() const noexcept { return index_->entries.size(); }
+
+const std::vector<std::string>& grounder::names(std::uint32_t landmark) const {
+  return index_->entries.at(landmark).names;
+}
+
+bool grounder::is_street(std::string_view text) const {
+  auto n = normalized(text);
+  return std::find(index_->streets.begin(), index_->streets.end(), n) != index_->streets.end();
+}
+
+const std::vector<std::vector<std::string>>& grounder::name_tokens(std::uint32_t landmark) const {
+  return index_->entries.at(landmark).name_tokens;
+}
+
+const std::vector<std::string>& grounder::warnings() const noexcept { return index_->warnings; }
+
+std::vector<candidate> grounder::rank(std::string_view expression) const {
+  const index& ix = *index_;
+  const auto words = ix.content(expression);
+  const std::string norm = normalized(expression);
+  const std::size_t n = ix.entries.size();
+  std::vector<candidate> out(n);
+  // sims[w][v]: word w of the expression against vocabulary word v (computed lazily per entry).
+  const std::size_t nv = ix.vocab.size();
+  std::vector<float> sims(words.size() * nv, -1.f);
+  auto sim = [&](std::size_t w, std::uint32_t v) {
+    float& s = sims[w * nv + v];
+    if (s < 0) s = static_cast<float>(ix.sim(words[w], ix.vocab[v]));
+    return s;
+  };
+  // Per landmark: best match of each expression word.
+  std::vector<float> match(words.size() * n, 0.f);
+  std::vector<float> weight(words.size(), 1.f);
+  for (std::size_t l = 0; l < n; ++l)
+    for (std::size_t w = 0; w < words.size(); ++w) {
+      float best = 0;
+      for (const auto& lw : ix.entries[l].words)
+        best = std::max(best, lw.field == 3 ? (sim(w, lw.vocab) >= 0.85f ? 0.7f * sim(w, lw.vocab) : 0.f)
+                                            : sim(w, lw.vocab));
+      match[w * n + l] = best;
+    }
+  // Words that fit many landmarks ("street", "restaurant") say less.
+  for (std::size_t w = 0; w < words.size(); ++w) {
+    std::size_t df = 0;
+    for (std::size_t l = 0; l < n; ++l) df += match[w * n + l] >= 0.7f;
+    // Words that fit nothing lower every score alike; they count a little less.
+    weight[w] = df == 0 ? 0.6f : static_cast<float>(1.0 / (1.0 + std::log1p(static_cast<double>(df))));
+  }
+  double total = 0;
+  for (float x : weight) total += x;
+  for (std::size_t l = 0; l < n; ++l) {
+    const auto& e = ix.entries[l];
+    candidate& c = out[l];
+    c.landmark = static_cast<std::uint32_t>(l);
+    c.key = e.key;
+    c.proposition = e.proposition;
+    double cover = 0;
+    for (std::size_t w = 0; w < words.size(); ++w) cover += weight[w] * match[w * n + l];
+    cover = total > 0 ? cover / total : 0;
+    // How much of the landmark's name the expression covers.
+    double name_cover = 0;
+    std::size_t name_words = 0;
+    for (const auto& lw : e.words) {
+      if (lw.field != 0) continue;
+      ++name_words;
+      float best = 0;
+      for (std::size_t w = 0; w < words.size(); ++w) best = std::max(best, sim(w, lw.vocab));
+      name_cover += best;
+    }
+    name_cover = name_words ? name_cover / static_cast<double>(name_words) : 0;
+    double s = 0.8 * cover + 0.2 * name_cover;
+    // An expression word naming the landmark's type ("the park") beats the same word in
+    // another landmark's name ("Topiary Park" bike station).
+    double type_bonus = 0;
+    for (std::size_t w = 0; w < words.size(); ++w)
+      for (const auto& lw : e.words)
+        if (lw.field == 1 && sim(w, lw.vocab) >= 0.85f) {
+          type_bonus += 0.04;
+          break;
+        }
+    s += std::min(type_bonus, 0.08);
+    // Attribute agreement: a colour, material or cuisine the landmark does not have.
+    for (const auto& x : words) {
+      if (x.kind == colour) {
+        auto cc = canonical_colour(x.text);
+        if (std::find(e.colours.begin(), e.colours.end(), cc) == e.colours.end())
+          s -= e.colours.empty() ? 0.1 : 0.25;
+      } else if (x.kind == material) {
+        bool ok = false;
+        for (const auto& m : e.materials)
+          if (auto it = ix.vocab_ids.find(m); it != ix.vocab_ids.end())
+            ok |= ix.sim(x, ix.vocab[it->second]) > 0.8;
+        if (!ok) s -= e.materials.empty() ? 0.1 : 0.25;
+      } else if (std::find(ix.cuisine_words.begin(), ix.cuisine_words.end(), x.text) !=
+                 ix.cuisine_words.end()) {
+        if (std::find(e.cuisines.begin(), e.cuisines.end(), x.text) == e.cuisines.end()) s -= 0.2;
+      }
+    }
+    for (const auto& nn : e.normalized_names)
+      if (!nn.empty() && nn == norm) s = std::max(s, 1.0) + 0.05;
+    c.score = s;
+  }
+  std::stable_sort(out.begin(), out.end(),
+                   [](const candidate& a, const candidate& b) { return a.score > b.score; });
+  return out;
+}
+
+grounding grounder::ground(std::string_view expression) const {
+  grounding g;
+  auto ranked = rank(expression);
+  if (ranked.empty()) return g;
+  g.best = ranked[0];
+  if (ranked.size() > 1) g.runner_up = ranked[1];
+  g.margin = g.best.score - g.runner_up.score;
+  const auto& o = index_->options;
+  if (g.best.score < o.min_score ||
+      (g.best.score < o.confident_score && g.margin < o.clear_margin)) {
+    g.result = outcome::unknown;
+  } else if (ranked.size() > 1 && g.margin < o.ambiguity_margin) {
+    g.result = outcome::ambiguous;
+    for (const auto& c : ranked)
+      if (g.best.score - c.score < o.ambiguity_margin) g.ambiguous.push_back(c);
+  } else {
+    g.result = outcome::grounded;
+  }
+  return g;
+}
+
+double grounder::support(std::string_view expression) const {
+  const index& ix = *index_;
+  auto words = ix.content(expression);
+  if (words.empty()) return 0;
+  double got = 0;
+  for (const auto& w : words) {
+    double best = 0;
+    for (const auto& v : ix.vocab) best = std::max(best, ix.sim(w, v));
+    got += best >= 0.5 ? 1 : 0;
+  }
+  return got / static_cast<double>(words.size());
+}
+
+resources load_resources(const std::string& dir, std::vector<std::string>* warnings) {
+  resources r;
+  const std::string lex = dir + "/lexicon.txt", vec = dir + "/vectors.bin";
+  if (std::filesystem::exists(lex)) {
+    r.lex = std::make_shared<const lexicon>(load_lexicon(lex));
+  } else if (warnings) {
+    warnings->push_back("no lexicon at '" + lex + "' (run scripts/setup-lexicon.sh)");
+  }
+  if (std::filesystem::exists(vec)) {
+    r.vectors = std::make_shared<const embeddings>(load_embeddings(vec));
+  } else if (warnings) {
+    warnings->push_back("no word vectors at '" + vec + "' (run scripts/setup-lexicon.sh)");
+  }
+  return r;
+}
+
+void cross_check(std::string_view command, std::vector<rer::span>& spans, const grounder& g,
+                 const cross_check_options& options) {
+  using rer::span;
+  using rer::span_kind;
+  if (options.use_names) {
+    auto toks = rer::tokenize(command);
+    std::vector<std::string> low(toks.size());
+    for (std::size_t t = 0; t < toks.size(); ++t) {
+      std::string w(command.substr(toks[t].begin, toks[t].end - toks[t].begin));
+      for (char& c : w) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+      low[t] = std::move(w);
+    }
+    struct occurrence {
+      std::size_t first, last;  ///< token range, inclusive
+    };
+    std::vector<occurrence> occ;
+    for (std::uint32_t l = 0; l < g.num_landmarks(); ++l)
+      for (const auto& seq : g.name_tokens(l)) {
+        if (seq.empty()) continue;
+        for (std::size_t s = 0; s + seq.size() <= low.size(); ++s) {
+          bool ok = true;
+          for (std::size_t k = 0; k < seq.size() && ok; ++k) ok = low[s + k] == seq[k];
+          if (ok) occ.push_back({s, s + seq.size() - 1});
+        }
+      }
+    std::stable_sort(occ.begin(), occ.end(), [](const occurrence& a, const occurrence& b) {
+      return a.last - a.first > b.last - b.first;
+    });
+    std::vector<occurrence> kept;
+    for (const auto& o : occ) {
+      bool clash = std::any_of(kept.begin(), kept.end(), [&](const occurrence& k) {
+        return !(o.last < k.first || k.last < o.first);
+      });
+      if (!clash) kept.push_back(o);
+    }
+    auto word_before = [&](std::size_t at) -> std::string {
+      for (std::size_t t = toks.size(); t-- > 0;)
+        if (toks[t].end <= at) return low[t];
+      return {};
+    };
+    for (const auto& o : kept) {
+      std::size_t b = toks[o.first].begin, e = toks[o.last].end;
+      // A name inside an existing expression is already covered.
+      bool inside = std::any_of(spans.begin(), spans.end(), [&](const span& s) {
+        return s.kind == span_kind::expression && s.begin <= b && e <= s.end;
+      });
+      if (inside) continue;
+      std::size_t nb = b, ne = e;
+      bool overlaps = false;
+      for (const auto& s : spans) {
+        if (s.kind != span_kind::expression) continue;
+        bool touches = s.begin < e && b < s.end;
+        // "the restaurant named" + "Five Guys": a span that ends in named/called right before.
+        if (!touches && s.end <= b &&
+            command.substr(s.end, b - s.end).find_first_not_of(' ') == std::string_view::npos) {
+          std::string last = word_before(s.end);
+          touches = last == "named" || last == "called";
+        }
+        if (touches) {
+          overlaps = true;
+          nb = std::min(nb, s.begin);
+          ne = std::max(ne, s.end);
+        }
+      }
+      if (!overlaps && o.first > 0) {
+        // Keep a determiner in front of the name ("the Extended Stay America ...").
+        const std::string& before = low[o.first - 1];
+        bool free = std::none_of(spans.begin(), spans.end(), [&](const span& s) {
+          return s.begin <= toks[o.first - 1].begin && toks[o.first - 1].end <= s.end;
+        });
+        if (free && (before == "the" || before == "a" || before == "an")) nb = toks[o.first - 1].begin;
+      }
+      std::vector<span> rest;
+      for (auto& s : spans)
+        if (!(s.begin < ne && nb < s.end)) rest.push_back(std::move(s));
+      span m;
+      m.begin = nb;
+      m.end = ne;
+      m.text = std::string(command.substr(nb, ne - nb));
+      m.confidence = 0;
+      m.note = overlaps ? "widened to a landmark name" : "added: a landmark name the tagger missed";
+      rest.push_back(std::move(m));
+      std::sort(rest.begin(), rest.end(), [](const span& x, const span& y) { return x.begin < y.begin; });
+      spans = std::move(rest);
+    }
+  }
+  if (options.use_names) {
+    // "<landmark> on <street of the map>" is one expression ("... (Main) on South Grant Avenue").
+    std::vector<span> merged;
+    for (auto& s : spans) {
+      if (s.kind == span_kind::expression && !merged.empty() &&
+          merged.back().kind == span_kind::expression && g.is_street(s.text)) {
+        std::string_view gap = command.substr(merged.back().end, s.begin - merged.back().end);
+        std::string lg(gap);
+        for (char& c : lg) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        if (lg == " on " || lg == " at " || lg == " along ") {
+          merged.back().end = s.end;
+          merged.back().text = std::string(command.substr(merged.back().begin, s.end - merged.back().begin));
+          continue;
+        }
+      }
+      merged.push_back(std::move(s));
+    }
+    spans = std::move(merged);
+  }
+  std::vector<span> out;
+  for (auto& s : spans) {
+    if (s.kind != span_kind::expression) continue;
+    auto gr = g.ground(s.text);
+    if (gr.result == outcome::unknown) {
+      if (options.drop_unsupported && gr.best.score < options.drop_below) continue;
+      s.unsure = true;
+      s.note = "no landmark of the map matches";
+    }
+    out.push_back(std::move(s));
+  }
+  spans = std::move(out);
+  rer::resolve_pronouns(command, spans);
+}
+
+}  // namespace lang2ltl::nlp::reg

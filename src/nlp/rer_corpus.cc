@@ -1,0 +1,121 @@
+// SPDX-License-Identifier: MIT
+#include "lang2ltl/nlp/rer_corpus.hh"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "lang2ltl/core/error.hh"
+#include "lang2ltl/maps/parse.hh"
+
+namespace lang2ltl::nlp::rer {
+
+namespace {
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) report_io_error("cannot read '" + path + "'");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::uint64_t mix(std::uint64_t a, std::string_view s) {
+  std::uint64_t h = a ^ 1469598103934665603ULL;
+  for (unsigned char c : s) h = (h ^ c) * 1099511628211ULL;
+  return h;
+}
+
+}  // namespace
+
+database_split split_databases(std::vector<std::string> names) {
+  std::sort(names.begin(), names.end());
+  database_split s;
+  for (std::size_t i = 0; i < names.size(); ++i) (i % 2 == 0 ? s.train : s.held_out).push_back(names[i]);
+  return s;
+}
+
+std::vector<database> load_databases(const std::string& dir) {
+  std::vector<std::string> files;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(dir, ec))
+    if (e.path().extension() == ".json") files.push_back(e.path().string());
+  if (ec) report_io_error("cannot list '" + dir + "': " + ec.message());
+  std::sort(files.begin(), files.end());
+  std::vector<database> out;
+  for (const auto& f : files) {
+    auto parsed = maps::parse_semantic_map(read_file(f));
+    if (!parsed) report_input_error(f + ": " + parsed.message());
+    out.push_back({std::filesystem::path(f).stem().string(), std::move(parsed.value)});
+  }
+  return out;
+}
+
+std::vector<data::grounded_command> generate_corpus(std::span<const database> databases,
+                                                    std::span<const data::lifted_example> lifted,
+                                                    const corpus_options& options) {
+  std::vector<data::grounded_command> out;
+  for (const auto& db : databases) {
+    if (db.map.num_landmarks() == 0) continue;
+    data::grounded_options g = options.grounding;
+    g.seed = mix(options.seed, db.name);
+    data::grounded_generator gen(db.map.landmarks(), g);
+    for (int pass = 0; pass < options.passes; ++pass)
+      for (const auto& l : lifted)
+        if (options.skip_adjacent && has_adjacent_placeholders(l)) continue;
+        else if (auto c = gen.ground(l, "grounded " + db.name)) out.push_back(std::move(*c));
+  }
+  return out;
+}
+
+bool has_adjacent_placeholders(const data::lifted_example& e) {
+  bool prev = false;
+  std::size_t i = 0;
+  const std::string& u = e.utterance;
+  while (i < u.size()) {
+    while (i < u.size() && u[i] == ' ') ++i;
+    std::size_t j = u.find(' ', i);
+    if (j == std::string::npos) j = u.size();
+    if (j == i) break;
+    std::string_view w(u.data() + i, j - i);
+    bool ph = std::find(e.props.begin(), e.props.end(), w) != e.props.end();
+    if (ph && prev) return true;
+    // a placeholder followed by punctuation ("a,") is separated from what follows
+    prev = ph;
+    i = j;
+  }
+  return false;
+}
+
+example to_example(const data::grounded_command& g) {
+  example e;
+  e.text = g.rec.text;
+  for (std::size_t k = 0; k < g.rec.spans.size(); ++k)
+    if (k >= g.pronoun.size() || !g.pronoun[k]) e.spans.emplace_back(g.rec.spans[k].begin, g.rec.spans[k].end);
+  return e;
+}
+
+lifted_split load_lifted_split(const std::string& csv_path, int holdout_mod) {
+  auto rows = data::parse_lifted_csv(read_file(csv_path));
+  if (!rows) report_input_error(csv_path + ": " + rows.message());
+  lifted_split s;
+  for (auto& r : rows.value) (is_eval_row(r.csv_row, holdout_mod) ? s.eval : s.train).push_back(std::move(r));
+  return s;
+}
+
+word_class_table make_word_classes(const embeddings& vectors, const lexicon& lex,
+                                   std::size_t max_words, int clusters) {
+  word_class_table out;
+  auto ids = cluster_words(vectors, max_words, clusters);
+  for (std::size_t r = 0; r < ids.size(); ++r) {
+    std::string w(vectors.word(static_cast<int>(r)));
+    word_class c;
+    c.cluster = static_cast<std::uint16_t>(ids[r] + 1);
+    c.pos = static_cast<std::uint8_t>(lex.pos(w) | 16);
+    out.emplace(std::move(w), c);
+  }
+  return out;
+}
+
+}  // namespace lang2ltl::nlp::rer

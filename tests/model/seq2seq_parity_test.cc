@@ -1,0 +1,115 @@
+// SPDX-License-Identifier: MIT
+// The lean Eigen forward pass against libtorch: tests/data/tiny_model/ holds a tiny random
+// model and the logits libtorch computed for it (`lang2ltl train tiny-fixture`, training/).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+#include "lang2ltl/core/error.hh"
+#include "lang2ltl/model/seq2seq.hh"
+#include "lang2ltl/model/weights.hh"
+
+namespace lang2ltl::model {
+namespace {
+
+const std::string dir = std::string(L2L_TEST_DATA) + "/tiny_model";
+
+struct parity_case {
+  std::vector<std::int32_t> src, tgt;
+  std::vector<std::vector<float>> logits;
+};
+
+std::vector<parity_case> read_cases() {
+  std::ifstream in(dir + "/logits.txt");
+  std::vector<parity_case> cases;
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream l(line);
+    std::string head;
+    l >> head;
+    if (head == "case") cases.emplace_back();
+    else if (head == "src") for (int x; l >> x;) cases.back().src.push_back(x);
+    else if (head == "tgt") for (int x; l >> x;) cases.back().tgt.push_back(x);
+    else if (head == "logits") {
+      cases.back().logits.emplace_back();
+      for (float x; l >> x;) cases.back().logits.back().push_back(x);
+    }
+  }
+  return cases;
+}
+
+// Tolerance: float32 accumulated in a different order than libtorch's kernels.
+constexpr float tolerance = 2e-4f;
+
+TEST(Seq2seqParity, MatchesLibtorchLogits) {
+  auto w = std::make_shared<const weights>(load_weights(dir + "/tiny.l2lw"));
+  seq2seq net(w);
+  EXPECT_EQ(net.config().enc_layers, 2);
+  EXPECT_EQ(net.config().dec_layers, 2);
+  auto cases = read_cases();
+  ASSERT_EQ(cases.size(), 3u);
+  std::vector<float> logits(static_cast<std::size_t>(net.config().vocab_out));
+  for (const auto& c : cases) {
+    ASSERT_EQ(c.logits.size(), c.tgt.size());
+    decoder_state st;
+    auto src = net.encode(c.src, st);
+    float max_diff = 0;
+    for (std::size_t t = 0; t < c.tgt.size(); ++t) {
+      net.step(src, st, c.tgt[t], logits);
+      ASSERT_EQ(c.logits[t].size(), logits.size());
+      for (std::size_t v = 0; v < logits.size(); ++v)
+        max_diff = std::max(max_diff, std::abs(logits[v] - c.logits[t][v]));
+    }
+    EXPECT_LT(max_diff, tolerance) << "source of length " << c.src.size();
+  }
+}
+
+TEST(Seq2seqParity, PerturbedWeightsAreDetected) {
+  auto w = load_weights(dir + "/tiny.l2lw");
+  w.tensors.at("dec.gru.bias_hh_l1").data[3] += 0.5f;  // the n-gate's recurrent bias
+  seq2seq net(std::make_shared<const weights>(std::move(w)));
+  auto cases = read_cases();
+  ASSERT_FALSE(cases.empty());
+  std::vector<float> logits(static_cast<std::size_t>(net.config().vocab_out));
+  decoder_state st;
+  auto src = net.encode(cases[0].src, st);
+  float max_diff = 0;
+  for (std::size_t t = 0; t < cases[0].tgt.size(); ++t) {
+    net.step(src, st, cases[0].tgt[t], logits);
+    for (std::size_t v = 0; v < logits.size(); ++v)
+      max_diff = std::max(max_diff, std::abs(logits[v] - cases[0].logits[t][v]));
+  }
+  EXPECT_GT(max_diff, tolerance);
+}
+
+TEST(Weights, RoundTripAndRejectsDamage) {
+  weights w;
+  w.meta["k"] = "v";
+  w.tensors["t"] = tensor{{2, 3}, {1, 2, 3, 4, 5, 6}};
+  auto bytes = serialize_weights(w);
+  auto back = parse_weights(bytes);
+  EXPECT_EQ(back.meta.at("k"), "v");
+  EXPECT_EQ(back.tensors.at("t").data, w.tensors.at("t").data);
+  std::vector<std::int64_t> shape{2, 3}, wrong{3, 2};
+  EXPECT_NO_THROW(back.at("t", shape));
+  EXPECT_THROW(back.at("t", wrong), error);
+  EXPECT_THROW(parse_weights(bytes.substr(0, bytes.size() - 1)), error);
+  auto bad = bytes;
+  bad[0] = 'X';
+  EXPECT_THROW(parse_weights(bad), error);
+  auto future = bytes;
+  future[4] = 99;  // format_version
+  EXPECT_THROW(parse_weights(future), error);
+  EXPECT_THROW(load_weights("/nonexistent/model.l2lw"), error);
+}
+
+TEST(Seq2seq, RejectsAModelWithAMissingTensor) {
+  auto w = load_weights(dir + "/tiny.l2lw");
+  w.tensors.erase("attn.weight");
+  EXPECT_THROW(seq2seq(std::make_shared<const weights>(std::move(w))), error);
+}
+
+}  // namespace
+}  // namespace lang2ltl::model

@@ -1,0 +1,56 @@
+// SPDX-License-Identifier: MIT
+// Type-constrained decoding: even a random network only produces complete programs that expand
+// to formulas the LTL parser reads; beam search never scores below greedy.
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <random>
+
+#include "lang2ltl/ltl/parse.hh"
+#include "lang2ltl/model/seq2seq.hh"
+#include "lang2ltl/model/weights.hh"
+#include "lang2ltl/nlp/decode.hh"
+#include "lang2ltl/nlp/program.hh"
+
+namespace lang2ltl::nlp {
+namespace {
+
+std::shared_ptr<const model::weights> tiny() {
+  return std::make_shared<const model::weights>(
+      model::load_weights(std::string(L2L_TEST_DATA) + "/tiny_model/tiny.l2lw"));
+}
+
+TEST(LiftedDecode, RandomNetworkGivesOnlyWellFormedPrograms) {
+  model::seq2seq net(tiny());
+  std::mt19937 rng(3);
+  auto toks = program_tokens();
+  for (int trial = 0; trial < 60; ++trial) {
+    std::vector<std::int32_t> src(1 + rng() % 12);
+    for (auto& t : src) t = static_cast<std::int32_t>(2 + rng() % 18);
+    int n_slots = 1 + static_cast<int>(rng() % 5), n_counts = static_cast<int>(rng() % 3);
+    decode_options o{.beam = 1 + trial % 3, .max_length = 8 + trial % 40};
+    auto d = decode_program(net, src, n_slots, n_counts, o);
+    ASSERT_LE(static_cast<int>(d.tokens.size()), o.max_length);
+    std::vector<std::string> prog;
+    for (auto id : d.tokens) prog.emplace_back(toks[static_cast<std::size_t>(id)]);
+    tokenized_command cmd;
+    for (int i = 0; i < n_slots; ++i) cmd.letters.push_back(std::string(1, "abcdh"[i]));
+    for (int i = 0; i < n_counts; ++i) cmd.counts.push_back(3 + i);
+    auto f = expand_program(prog, cmd);
+    ASSERT_TRUE(f.ok()) << f.message();
+    auto parsed = ltl::parse_lbt(f.value);
+    EXPECT_TRUE(parsed.ok()) << f.value;
+  }
+}
+
+TEST(LiftedDecode, BeamScoresAtLeastGreedy) {
+  model::seq2seq net(tiny());
+  std::vector<std::int32_t> src{2, 5, 7, 19, 3};
+  auto g = decode_program(net, src, 3, 1, {.beam = 1, .max_length = 24});
+  auto b = decode_program(net, src, 3, 1, {.beam = 6, .max_length = 24});
+  EXPECT_GE(b.log_prob, g.log_prob - 1e-4f);
+  EXPECT_THROW(decode_program(net, {}, 1, 0), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace lang2ltl::nlp

@@ -1,0 +1,136 @@
+// SPDX-License-Identifier: MIT
+// The lifted translator's output language: grammar, expansion, and gold formula -> program.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "lang2ltl/data/lifted_dataset.hh"
+#include "lang2ltl/ltl/patterns.hh"
+#include "lang2ltl/nlp/program.hh"
+#include "lang2ltl/nlp/tokenizer.hh"
+
+namespace lang2ltl::nlp {
+namespace {
+
+std::vector<std::string> split(std::string_view s) {
+  std::vector<std::string> out;
+  std::istringstream in{std::string(s)};
+  for (std::string t; in >> t;) out.push_back(t);
+  return out;
+}
+
+std::string read(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(Program, ExpandsPatternsAsTheDatasetWritesThem) {
+  std::vector<std::string> abc{"a", "b", "c"};
+  EXPECT_EQ(expand_pattern("visit", abc), "& F a & F b F c");
+  EXPECT_EQ(expand_pattern("ordered_visit", abc), "& U ! b a & U ! c b F c");
+  EXPECT_EQ(expand_pattern("strictly_ordered_visit", abc),
+            "& & U ! b a & U ! c b F c & U ! a U a U ! a b U ! b U b U ! b c");
+  std::vector<std::string> a{"a"};
+  EXPECT_EQ(expand_pattern("exact_restricted_avoidance", a, 2),
+            "M & a F & ! a F a | ! a G | a G | ! a G | a G ! a");
+  EXPECT_EQ(expand_pattern("upper_restricted_avoidance", a, 1), "! F & a U a & ! a U ! a F a");
+  EXPECT_THROW(expand_pattern("wait", a), std::invalid_argument);
+  EXPECT_THROW(expand_pattern("no_such_pattern", a), std::invalid_argument);
+}
+
+TEST(Program, MacrosAgreeWithTheLtlPatternCatalogue) {
+  const std::vector<std::string> letters{"a", "b", "c", "d", "h", "j", "k", "l"};
+  for (auto name : pattern_names()) {
+    auto p = ltl::pattern_from_name(name);
+    ASSERT_TRUE(p.has_value()) << name;
+    auto ar = ltl::arity(*p);
+    for (int n = 1; n <= 8; ++n) {
+      std::vector<std::string> props;
+      int count = 0;
+      if (ar.kind == ltl::arity_kind::counted) {
+        props = {"b"};
+        count = n;
+      } else {
+        if (static_cast<std::size_t>(n) < ar.min_props) continue;
+        if (ar.max_props != 0 && static_cast<std::size_t>(n) > ar.max_props) continue;
+        props.assign(letters.begin(), letters.begin() + n);
+      }
+      EXPECT_EQ(expand_pattern(name, props, count), ltl::instantiate(*p, props, count).lbt)
+          << name << " n=" << n;
+    }
+  }
+}
+
+TEST(Program, EveryHumanRowHasAMacroProgramThatExpandsBackExactly) {
+  auto rows = data::parse_lifted_csv(
+      read(std::string(L2L_SHARED_DIR) + "/data/lang2ltl_lifted/symbolic_batch12_noperm.csv"));
+  ASSERT_TRUE(rows.ok()) << rows.message();
+  ASSERT_GT(rows.value.size(), 1000u);
+  int failed = 0;
+  for (const auto& r : rows.value) {
+    auto cmd = tokenize_lifted(r.utterance);
+    for (auto style : {target_style::macro, target_style::raw}) {
+      auto prog = program_for_formula(r.ltl, cmd, style, r.pattern_type);
+      if (!prog) {
+        ++failed;
+        continue;
+      }
+      if (style == target_style::macro) {
+        EXPECT_EQ(prog->front(), r.pattern_type) << r.utterance;
+      }
+      auto back = expand_program(*prog, cmd);
+      ASSERT_TRUE(back.ok()) << back.message();
+      EXPECT_EQ(back.value, r.ltl) << r.utterance;
+      // the grammar accepts every gold program
+      program_grammar g(static_cast<int>(cmd.letters.size()),
+                        static_cast<int>(cmd.counts.size()), 256);
+      for (const auto& t : *prog) {
+        auto id = program_token_id(t);
+        ASSERT_TRUE(g.allows(id)) << t << " in " << r.utterance;
+        g.push(id);
+      }
+      EXPECT_TRUE(g.complete());
+      EXPECT_TRUE(g.allows(program_eos));
+    }
+  }
+  EXPECT_LE(failed, 10);  // rows whose formula names a letter the utterance does not
+}
+
+TEST(Program, CountsComeFromTheCommand) {
+  auto cmd = tokenize_lifted("visit b at least 12 times");
+  auto prog = split("lower_restricted_avoidance @0 #1");
+  auto f = expand_program(prog, cmd);
+  ASSERT_TRUE(f.ok());
+  std::vector<std::string> b{"b"};
+  EXPECT_EQ(f.value, expand_pattern("lower_restricted_avoidance", b, 12));
+}
+
+TEST(Program, GrammarOnlyAdmitsCompletePrograms) {
+  program_grammar g(2, 0, 8);
+  EXPECT_FALSE(g.allows(program_eos));
+  EXPECT_FALSE(g.allows(program_token_id("@2")));  // the command offers two slots
+  EXPECT_FALSE(g.allows(program_token_id(";")));
+  EXPECT_FALSE(g.allows(program_token_id("#1")));
+  g.push(program_token_id("&"));
+  g.push(program_token_id("visit"));
+  EXPECT_FALSE(g.allows(program_token_id(";")));  // a list needs a place first
+  g.push(program_token_id("@0"));
+  g.push(program_token_id(";"));
+  g.push(program_token_id("G"));
+  g.push(program_token_id("!"));
+  // two tokens used of 8 ... 6 used, 2 left: a binary operator cannot be completed
+  EXPECT_FALSE(g.allows(program_token_id("&")));
+  EXPECT_FALSE(g.allows(program_token_id("visit")));
+  EXPECT_TRUE(g.allows(program_token_id("@1")));
+  g.push(program_token_id("@1"));
+  EXPECT_TRUE(g.complete());
+  EXPECT_THROW(g.push(program_token_id("@1")), std::invalid_argument);
+  auto bad = expand_program(split("& visit @0 ;"), tokenize_lifted("a"));
+  EXPECT_FALSE(bad.ok());
+}
+
+}  // namespace
+}  // namespace lang2ltl::nlp

@@ -1,0 +1,197 @@
+// SPDX-License-Identifier: MIT
+// Referring-expression grounding: indoor attributes and synonyms, ambiguity, unknowns, the
+// resources being absent, map-aware span refinement, and held-out city accuracy.
+#include "lang2ltl/nlp/reg.hh"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "lang2ltl/maps/parse.hh"
+#include "lang2ltl/nlp/rer_corpus.hh"
+
+namespace lang2ltl::nlp::reg {
+namespace {
+
+std::string resource_dir() { return std::string(L2L_SOURCE_DIR) + "/.cache/lexicon"; }
+
+const resources& shared_resources() {
+  static const resources r = load_resources(resource_dir());
+  return r;
+}
+
+bool have_resources() {
+  const auto& r = shared_resources();
+  return r.lex && r.vectors;
+}
+
+maps::semantic_map load_map(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  auto p = maps::parse_semantic_map(ss.str());
+  EXPECT_TRUE(p.ok()) << p.message();
+  return std::move(p.value);
+}
+
+maps::semantic_map house() { return load_map(std::string(L2L_SHARED_DIR) + "/data/maps/indoor_house.json"); }
+maps::semantic_map office() { return load_map(std::string(L2L_SHARED_DIR) + "/data/maps/indoor_office.json"); }
+
+std::string best(const grounder& g, std::string_view text) {
+  auto r = g.ground(text);
+  return r.result == outcome::grounded ? r.best.key : std::string(r.result == outcome::unknown ? "<unknown>" : "<ambiguous>");
+}
+
+TEST(Reg, IndoorAttributesAndSynonyms) {
+  if (!have_resources()) GTEST_SKIP() << "run scripts/setup-lexicon.sh for the lexicon and vectors";
+  grounder h(house(), shared_resources());
+  EXPECT_EQ(best(h, "the brown wooden desk"), "desk A");
+  EXPECT_EQ(best(h, "the white desk"), "desk B");
+  EXPECT_EQ(best(h, "the metal desk"), "desk B");
+  EXPECT_EQ(best(h, "the sofa"), "couch");
+  EXPECT_EQ(best(h, "the IKEA couch"), "couch");
+  EXPECT_EQ(best(h, "the bookrack"), "bookshelf");
+  EXPECT_EQ(best(h, "the bookcase"), "bookshelf");
+  EXPECT_EQ(best(h, "the counter"), "kitchen counter");
+  EXPECT_EQ(best(h, "the steel door"), "door");
+  EXPECT_EQ(best(h, "desk A"), "desk A");
+  grounder o(office(), shared_resources());
+  EXPECT_EQ(best(o, "the stairs"), "staircase");
+  EXPECT_EQ(best(o, "the classroom with the glass door"), "classroom");
+  EXPECT_EQ(best(o, "the office with the wooden door"), "office");
+  EXPECT_EQ(best(o, "the table in the atrium"), "table B");
+  EXPECT_EQ(best(o, "the blue table"), "table A");
+  EXPECT_EQ(best(o, "the hallway decorated with paintings"), "hallway A");
+  EXPECT_EQ(best(o, "the purple lift"), "elevator");
+  EXPECT_EQ(best(o, "the front desk"), "front desk");
+}
+
+TEST(Reg, RunnerUpMarginAmbiguousUnknown) {
+  if (!have_resources()) GTEST_SKIP() << "run scripts/setup-lexicon.sh";
+  maps::semantic_map m("two desks");
+  m.add_landmark("desk A", {{"color", "brown"}});
+  m.add_landmark("desk B", {{"color", "brown"}});
+  m.add_landmark("lamp", {{"color", "red"}});
+  grounder g(m, shared_resources());
+  auto a = g.ground("the brown desk");
+  EXPECT_EQ(a.result, outcome::ambiguous);
+  ASSERT_EQ(a.ambiguous.size(), 2u);
+  EXPECT_NE(a.ambiguous[0].key, "lamp");
+  auto b = g.ground("desk B");
+  EXPECT_EQ(b.result, outcome::grounded);
+  EXPECT_EQ(b.best.key, "desk B");
+  EXPECT_EQ(b.best.proposition, "desk_b");
+  EXPECT_EQ(b.runner_up.key, "desk A");
+  EXPECT_GT(b.margin, 0.0);
+  EXPECT_DOUBLE_EQ(b.margin, b.best.score - b.runner_up.score);
+  EXPECT_EQ(g.ground("the swimming pool").result, outcome::unknown);
+  // Colours are never interchangeable, even though their vectors are close.
+  EXPECT_EQ(best(g, "the red lamp"), "lamp");
+  EXPECT_EQ(g.ground("the blue lamp").best.score < g.ground("the red lamp").best.score, true);
+}
+
+TEST(Reg, WorksWithoutResources) {
+  grounder g(house());
+  EXPECT_EQ(g.warnings().size(), 2u);
+  EXPECT_EQ(best(g, "the kitchen counter"), "kitchen counter");
+  EXPECT_EQ(best(g, "the blue couch"), "couch");
+  EXPECT_EQ(best(g, "desk B"), "desk B");
+  EXPECT_EQ(g.ground("the unicorn").result, outcome::unknown);
+}
+
+TEST(Reg, CrossCheckWidensAddsAndDrops) {
+  maps::semantic_map m("city");
+  m.add_landmark("Ohio Institution for the Education of the Deaf and Dumb", {{"amenity", "school"}});
+  m.add_landmark("Aspire", {{"tourism", "artwork"}});
+  m.add_landmark("Grant Medical Center", {{"amenity", "hospital"}});
+  grounder g(m, have_resources() ? shared_resources() : resources{});
+  std::string cmd = "sometime along the way, go to Ohio Institution for the Education of the Deaf "
+                    "and Dumb, then aspire, then the hospital and leave it";
+  auto at = [&](std::string_view s) { return cmd.find(s); };
+  std::vector<rer::span> spans;
+  auto add = [&](std::string_view s) {
+    rer::span x;
+    x.begin = at(s);
+    x.end = x.begin + s.size();
+    x.text = std::string(s);
+    spans.push_back(x);
+  };
+  add("the way");
+  add("Ohio Institution");
+  add("the Education");
+  add("the Deaf");
+  add("Dumb");
+  add("the hospital");
+  cross_check(cmd, spans, g);
+  std::vector<std::string> got;
+  for (const auto& s : spans) got.push_back(s.text);
+  EXPECT_EQ(got, (std::vector<std::string>{"Ohio Institution for the Education of the Deaf and Dumb",
+                                           "aspire", "the hospital", "it"}));
+  EXPECT_EQ(spans.back().antecedent, 2);
+}
+
+/// Held-out city commands (lifted evaluation rows over the held-out databases) with the map.
+struct held_out_set {
+  std::vector<rer::database> dbs;
+  std::vector<std::vector<data::grounded_command>> cmds;
+};
+
+held_out_set held_out(int passes, std::uint64_t seed) {
+  held_out_set h;
+  auto dbs = rer::load_databases(std::string(L2L_SHARED_DIR) + "/data/osm_landmarks");
+  std::vector<std::string> names;
+  for (const auto& d : dbs) names.push_back(d.name);
+  auto split = rer::split_databases(names);
+  auto lifted = rer::load_lifted_split(std::string(L2L_SHARED_DIR) +
+                                       "/data/lang2ltl_lifted/symbolic_batch12_noperm_pun.csv");
+  for (auto& d : dbs)
+    if (std::find(split.held_out.begin(), split.held_out.end(), d.name) != split.held_out.end()) {
+      rer::database one[1] = {d};
+      h.cmds.push_back(rer::generate_corpus(one, lifted.eval, {.passes = passes, .seed = seed}));
+      h.dbs.push_back(std::move(d));
+    }
+  return h;
+}
+
+double reg_accuracy(const held_out_set& h, bool verbose) {
+  std::size_t ok = 0, total = 0;
+  int shown = 0;
+  for (std::size_t d = 0; d < h.dbs.size(); ++d) {
+    grounder g(h.dbs[d].map, shared_resources());
+    for (const auto& c : h.cmds[d])
+      for (std::size_t k = 0; k < c.rec.spans.size(); ++k) {
+        if (c.pronoun[k]) continue;
+        const auto& sp = c.rec.spans[k];
+        std::string text = c.rec.text.substr(sp.begin, sp.end - sp.begin);
+        const std::string& gold = c.rec.groundings.at(sp.prop);
+        auto r = g.ground(text);
+        bool good = r.result == outcome::grounded && r.best.key == gold;
+        ok += good;
+        ++total;
+        if (!good && verbose && shown++ < 60)
+          std::fprintf(stderr, "MISS [%s] gold '%s' got '%s' %.3f (runner-up '%s' %.3f) %s\n",
+                       text.c_str(), gold.c_str(), r.best.key.c_str(), r.best.score,
+                       r.runner_up.key.c_str(), r.runner_up.score,
+                       r.result == outcome::ambiguous ? "AMBIGUOUS" : r.result == outcome::unknown ? "UNKNOWN" : "");
+      }
+  }
+  if (verbose) std::fprintf(stderr, "REG held-out accuracy %.4f (%zu / %zu)\n", double(ok) / double(total), ok, total);
+  return total ? double(ok) / double(total) : 0;
+}
+
+TEST(RegHeldOut, CitiesAtLeast98Percent) {
+  if (!have_resources()) GTEST_SKIP() << "run scripts/setup-lexicon.sh";
+  auto h = held_out(1, 4242);
+  EXPECT_GE(reg_accuracy(h, false), 0.98);
+}
+
+TEST(RegHeldOut, DISABLED_Report) {
+  auto h = held_out(2, 4242);
+  reg_accuracy(h, true);
+}
+
+}  // namespace
+}  // namespace lang2ltl::nlp::reg

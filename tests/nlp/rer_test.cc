@@ -1,0 +1,253 @@
+// SPDX-License-Identifier: MIT
+// Referring-expression recognition: tokenization, training, weights files, pronouns, and the
+// shipped tagger on held-out cities.
+#include "lang2ltl/nlp/rer.hh"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <map>
+
+#include "lang2ltl/core/error.hh"
+#include "lang2ltl/data/synthetic.hh"
+#include "lang2ltl/nlp/reg.hh"
+#include "lang2ltl/nlp/rer_corpus.hh"
+
+namespace lang2ltl::nlp::rer {
+namespace {
+
+std::vector<std::string> words(std::string_view text) {
+  std::vector<std::string> out;
+  for (auto t : tokenize(text)) out.emplace_back(text.substr(t.begin, t.end - t.begin));
+  return out;
+}
+
+std::vector<std::string> texts(const std::vector<span>& spans, bool pronouns = false) {
+  std::vector<std::string> out;
+  for (const auto& s : spans)
+    if (pronouns || s.kind == span_kind::expression) out.push_back(s.text);
+  return out;
+}
+
+TEST(RerTokenize, KeepsNameShapesTogether) {
+  EXPECT_EQ(words("go to Dunkin' Donuts, then 7-Eleven."),
+            (std::vector<std::string>{"go", "to", "Dunkin'", "Donuts", ",", "then", "7-Eleven", "."}));
+  EXPECT_EQ(words("visit St. James Church"),
+            (std::vector<std::string>{"visit", "St", ".", "James", "Church"}));
+  EXPECT_EQ(words("(\"Stuart St @ Tremont St\")"),
+            (std::vector<std::string>{"(", "\"", "Stuart", "St", "@", "Tremont", "St", "\"", ")"}));
+  EXPECT_TRUE(tokenize("   ").empty());
+}
+
+TEST(RerTagger, UntrainedFindsNothing) {
+  tagger t;
+  EXPECT_TRUE(t.empty());
+  EXPECT_TRUE(t.find("go to the bank").empty());
+}
+
+// A tiny corpus is enough to learn "after go to / visit, up to the connective".
+std::vector<example> tiny_corpus() {
+  const char* names[] = {"the bank", "Panera Bread", "the red chair", "Happy Lamb Hot Pot",
+                         "the office with the wooden door", "Citibank", "the post office"};
+  const char* frames[][3] = {{"go to ", " then ", ""}, {"visit ", " and ", ""},
+                             {"reach ", " exactly twice, then ", ""}, {"avoid ", " until you see ", ""}};
+  std::vector<example> out;
+  for (int f = 0; f < 4; ++f)
+    for (int i = 0; i < 7; ++i)
+      for (int j = 0; j < 7; ++j) {
+        if (i == j) continue;
+        example e;
+        e.text = frames[f][0];
+        std::size_t b = e.text.size();
+        e.text += names[i];
+        e.spans.emplace_back(b, e.text.size());
+        e.text += frames[f][1];
+        b = e.text.size();
+        e.text += names[j];
+        e.spans.emplace_back(b, e.text.size());
+        e.text += frames[f][2];
+        out.push_back(std::move(e));
+      }
+  return out;
+}
+
+TEST(RerTagger, LearnsSpansAndRoundTrips) {
+  auto corpus = tiny_corpus();
+  train_report rep;
+  tagger t = train(corpus, {.epochs = 5, .hash_bits = 16}, &rep);
+  EXPECT_EQ(rep.num_examples, corpus.size());
+  EXPECT_EQ(rep.num_misaligned, 0u);
+  ASSERT_EQ(rep.epoch_token_error.size(), 5u);
+  EXPECT_LT(rep.epoch_token_error.back(), rep.epoch_token_error.front());
+  auto found = t.find("visit Panera Bread exactly twice, then the post office");
+  EXPECT_EQ(texts(found), (std::vector<std::string>{"Panera Bread", "the post office"}));
+  tagger u = tagger::deserialize(t.serialize());
+  EXPECT_EQ(u.labels("go to the bank then Citibank"), t.labels("go to the bank then Citibank"));
+  EXPECT_EQ(u.num_weights(), t.num_weights());
+}
+
+TEST(RerTagger, RejectsCorruptWeights) {
+  EXPECT_THROW(tagger::deserialize("nonsense"), lang2ltl::error);
+  std::string s = train(tiny_corpus(), {.epochs = 1, .hash_bits = 12}).serialize();
+  EXPECT_THROW(tagger::deserialize(std::string_view(s).substr(0, s.size() - 3)), lang2ltl::error);
+  EXPECT_THROW(load_tagger("/nonexistent/tagger.bin"), lang2ltl::error);
+}
+
+TEST(RerPronouns, LinkToTheNearestEarlierExpression) {
+  std::string cmd = "go to the bank and then leave it, never visit Citibank";
+  std::vector<span> spans = {{.begin = 6, .end = 14, .text = "the bank"},
+                             {.begin = 46, .end = 54, .text = "Citibank"}};
+  resolve_pronouns(cmd, spans);
+  ASSERT_EQ(spans.size(), 3u);
+  EXPECT_EQ(spans[1].kind, span_kind::pronoun);
+  EXPECT_EQ(spans[1].text, "it");
+  EXPECT_EQ(spans[1].antecedent, 0);
+  // "make it" with nothing before is not a pronoun of a place.
+  std::vector<span> none;
+  resolve_pronouns("make it to the bank", none);
+  EXPECT_TRUE(none.empty());
+}
+
+TEST(RerCorpus, SplitHoldsOutHalf) {
+  auto s = split_databases({"b", "a", "d", "c", "e"});
+  EXPECT_EQ(s.train, (std::vector<std::string>{"a", "c", "e"}));
+  EXPECT_EQ(s.held_out, (std::vector<std::string>{"b", "d"}));
+}
+
+std::string shipped_weights() { return std::string(L2L_SOURCE_DIR) + "/models/rer/tagger.bin"; }
+
+/// The held-out evaluation set: lifted evaluation rows over the held-out cities.
+std::vector<data::grounded_command> held_out_commands(int passes, std::uint64_t seed) {
+  auto dbs = load_databases(std::string(L2L_SHARED_DIR) + "/data/osm_landmarks");
+  std::vector<std::string> names;
+  for (const auto& d : dbs) names.push_back(d.name);
+  auto split = split_databases(names);
+  std::vector<database> held;
+  for (auto& d : dbs)
+    if (std::find(split.held_out.begin(), split.held_out.end(), d.name) != split.held_out.end())
+      held.push_back(std::move(d));
+  auto lifted = load_lifted_split(std::string(L2L_SHARED_DIR) +
+                                  "/data/lang2ltl_lifted/symbolic_batch12_noperm_pun.csv");
+  return generate_corpus(held, lifted.eval, {.passes = passes, .seed = seed});
+}
+
+/// RER accuracy (span sets exact) on held-out commands: tagger alone, and tagger + map check.
+std::pair<double, double> rer_accuracy(const tagger& t, const std::vector<data::grounded_command>& cmds,
+                                       bool verbose) {
+  auto dbs = load_databases(std::string(L2L_SHARED_DIR) + "/data/osm_landmarks");
+  const auto res = reg::load_resources(std::string(L2L_SOURCE_DIR) + "/.cache/lexicon");
+  std::map<std::string, reg::grounder> grounders;
+  for (const auto& d : dbs) grounders.emplace("grounded " + d.name, reg::grounder(d.map, res));
+  std::size_t alone = 0, checked = 0;
+  int shown = 0;
+  for (const auto& c : cmds) {
+    auto ex = to_example(c);
+    auto found = t.find(c.rec.text);
+    alone += same_spans(found, ex.spans);
+    reg::cross_check(c.rec.text, found, grounders.at(c.rec.source));
+    bool good = same_spans(found, ex.spans);
+    checked += good;
+    if (!good && verbose && shown++ < 30) {
+      std::fprintf(stderr, "MISS(map) %s\n   gold:", c.rec.text.c_str());
+      for (auto [b, en] : ex.spans) std::fprintf(stderr, " [%s]", c.rec.text.substr(b, en - b).c_str());
+      std::fprintf(stderr, "\n   got: ");
+      for (const auto& s : found)
+        if (s.kind == span_kind::expression) std::fprintf(stderr, " [%s]", s.text.c_str());
+      std::fprintf(stderr, "\n");
+    }
+  }
+  const double n = static_cast<double>(cmds.size());
+  return {static_cast<double>(alone) / n, static_cast<double>(checked) / n};
+}
+
+TEST(RerShipped, HeldOutCities) {
+  tagger t = load_tagger(shipped_weights());
+  auto cmds = held_out_commands(1, 4242);
+  ASSERT_GT(cmds.size(), 500u);
+  auto [alone, checked] = rer_accuracy(t, cmds, false);
+  RecordProperty("tagger_alone", std::to_string(alone));
+  RecordProperty("with_map", std::to_string(checked));
+  EXPECT_GE(alone, 0.80);
+  // The map check needs the lexicon and vectors for its grounding step (setup-lexicon.sh).
+  const bool resources = std::filesystem::exists(std::string(L2L_SOURCE_DIR) + "/.cache/lexicon/vectors.bin");
+  EXPECT_GE(checked, resources ? 0.975 : 0.90);
+}
+
+TEST(RerShipped, CountsConnectivesListsAndAttributes) {
+  tagger t = load_tagger(shipped_weights());
+  EXPECT_EQ(texts(t.find("visit Panera Bread exactly twice")), (std::vector<std::string>{"Panera Bread"}));
+  EXPECT_EQ(texts(t.find("go to the office with the wooden door, then the table in the atrium")),
+            (std::vector<std::string>{"the office with the wooden door", "the table in the atrium"}));
+  EXPECT_EQ(texts(t.find("visit Dunkin' Donuts, 7-Eleven and Seoul Tofu House & Korean BBQ")),
+            (std::vector<std::string>{"Dunkin' Donuts", "7-Eleven", "Seoul Tofu House & Korean BBQ"}));
+  auto p = t.find("go to Stuart St @ Tremont St and then leave it");
+  ASSERT_EQ(p.size(), 2u);
+  EXPECT_EQ(p[0].text, "Stuart St @ Tremont St");
+  EXPECT_EQ(p[1].kind, span_kind::pronoun);
+  EXPECT_EQ(p[1].antecedent, 0);
+}
+
+// Retrains the shipped tagger (run: test_nlp --gtest_also_run_disabled_tests
+// --gtest_filter='*TrainShipped*'); writes models/rer/tagger.bin.
+TEST(RerShipped, DISABLED_TrainShipped) {
+  auto dbs = load_databases(std::string(L2L_SHARED_DIR) + "/data/osm_landmarks");
+  std::vector<std::string> names;
+  for (const auto& d : dbs) names.push_back(d.name);
+  auto split = split_databases(names);
+  std::vector<database> train_dbs;
+  for (auto& d : dbs)
+    if (std::find(split.train.begin(), split.train.end(), d.name) != split.train.end())
+      train_dbs.push_back(std::move(d));
+  for (auto& d : load_databases(std::string(L2L_SHARED_DIR) + "/data/maps")) train_dbs.push_back(std::move(d));
+  auto lifted = load_lifted_split(std::string(L2L_SHARED_DIR) +
+                                  "/data/lang2ltl_lifted/symbolic_batch12_noperm_pun.csv");
+  auto cmds = generate_corpus(train_dbs, lifted.train, {.passes = 3, .seed = 1});
+  data::synthesizer synth({.composition_rate = 0.3, .punctuation = true});
+  auto synthetic = synth.generate(3000, 7);
+  auto more = generate_corpus(train_dbs, synthetic, {.passes = 1, .seed = 2});
+  cmds.insert(cmds.end(), more.begin(), more.end());
+  std::vector<example> ex;
+  for (const auto& c : cmds) ex.push_back(to_example(c));
+  const std::string res = std::string(L2L_SOURCE_DIR) + "/.cache/lexicon/";
+  lexicon lex;
+  embeddings vec;
+  if (std::filesystem::exists(res + "lexicon.txt")) lex = load_lexicon(res + "lexicon.txt");
+  if (std::filesystem::exists(res + "vectors.bin")) vec = load_embeddings(res + "vectors.bin");
+  train_options opts{.epochs = 10, .hash_bits = 20, .on_epoch = [](int e, double err) {
+                       std::fprintf(stderr, "epoch %d token error %.5f\n", e, err);
+                     }};
+  opts.classes = make_word_classes(vec, lex);
+  std::fprintf(stderr, "word classes %zu\n", opts.classes.size());
+  train_report rep;
+  tagger t = train(ex, opts, &rep);
+  std::fprintf(stderr, "examples %zu tokens %zu misaligned %zu weights %zu\n", rep.num_examples,
+               rep.num_tokens, rep.num_misaligned, t.num_weights());
+  std::filesystem::create_directories(std::filesystem::path(shipped_weights()).parent_path());
+  save_tagger(t, shipped_weights());
+  auto held = held_out_commands(2, 4242);
+  auto [alone, checked] = rer_accuracy(t, held, true);
+  std::fprintf(stderr, "held-out RER: tagger alone %.4f, with map check %.4f (%zu commands)\n",
+               alone, checked, held.size());
+  std::size_t ok = 0;
+  int shown = 0;
+  for (const auto& c : held) {
+    auto e = to_example(c);
+    auto found = t.find(c.rec.text);
+    bool good = same_spans(found, e.spans);
+    ok += good;
+    if (!good && shown++ < 0) {
+      std::fprintf(stderr, "MISS %s\n   gold:", c.rec.text.c_str());
+      for (auto [b, en] : e.spans) std::fprintf(stderr, " [%s]", c.rec.text.substr(b, en - b).c_str());
+      std::fprintf(stderr, "\n   got: ");
+      for (const auto& s : found)
+        if (s.kind == span_kind::expression) std::fprintf(stderr, " [%s]", s.text.c_str());
+      std::fprintf(stderr, "\n");
+    }
+  }
+  std::fprintf(stderr, "held-out RER accuracy %.4f (%zu / %zu)\n",
+               static_cast<double>(ok) / static_cast<double>(held.size()), ok, held.size());
+}
+
+}  // namespace
+}  // namespace lang2ltl::nlp::rer

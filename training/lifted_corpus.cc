@@ -1,0 +1,201 @@
+// SPDX-License-Identifier: MIT
+#include "lifted_corpus.hh"
+
+#include <algorithm>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "lang2ltl/core/error.hh"
+
+namespace lang2ltl::training {
+
+namespace {
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw error(error::kind::io, "cannot read " + path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+bool is_slot(const std::string& t) { return t.size() >= 2 && t[0] == '@'; }
+bool is_count(const std::string& t) { return t.size() >= 2 && t[0] == '#'; }
+int slot_index(const std::string& t) { return std::stoi(t.substr(1)); }
+
+bool is_list_pattern(const std::string& p) {
+  return p == "visit" || p == "sequenced_visit" || p == "ordered_visit" ||
+         p == "strictly_ordered_visit" || p == "patrolling" || p == "global_avoidance";
+}
+
+// Rewrites a list-pattern example to k places when its places form one enumeration
+// ("@0 @1 and @2") in the program's order; returns false when it does not.
+bool list_variant(const pair_example& e, int k, pair_example& out) {
+  const auto& s = e.source;
+  std::vector<std::size_t> pos;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (is_count(s[i])) return false;
+    if (s[i] == "both" || s[i] == "all" || s[i] == "each" || s[i] == "either" ||
+        s[i] == "neither" || s[i] == "every")
+      return false;
+    if (is_slot(s[i])) pos.push_back(i);
+  }
+  const int n = static_cast<int>(pos.size());
+  if (n != e.n || n < 1) return false;
+  for (int i = 0; i < n; ++i)
+    if (slot_index(s[pos[i]]) != i) return false;  // each place once, in order
+  // the program must list @0..@n-1 in order
+  std::vector<std::string> want{e.pattern};
+  for (int i = 0; i < n; ++i) want.push_back("@" + std::to_string(i));
+  want.emplace_back(";");
+  if (e.program != want) return false;
+  static const std::set<std::string> seps{"and", "or", "then", "also", "finally", "lastly", "nor"};
+  std::vector<std::string> last_sep;
+  for (int i = 0; i + 1 < n; ++i) {
+    std::vector<std::string> sep(s.begin() + static_cast<long>(pos[i]) + 1,
+                                 s.begin() + static_cast<long>(pos[i + 1]));
+    for (const auto& w : sep)
+      if (!seps.count(w)) return false;
+    if (i + 2 == n) last_sep = sep;
+  }
+  if (n == 1) last_sep = {e.pattern == "global_avoidance" ? "or" : "and"};
+  out = e;
+  out.n = k;
+  out.source.assign(s.begin(), s.begin() + static_cast<long>(pos.front()));
+  for (int i = 0; i < k; ++i) {
+    if (i + 1 == k && k > 1) out.source.insert(out.source.end(), last_sep.begin(), last_sep.end());
+    out.source.push_back("@" + std::to_string(i));
+  }
+  out.source.insert(out.source.end(), s.begin() + static_cast<long>(pos.back()) + 1, s.end());
+  out.program = {e.pattern};
+  for (int i = 0; i < k; ++i) out.program.push_back("@" + std::to_string(i));
+  out.program.emplace_back(";");
+  return true;
+}
+
+int num_slots(const std::vector<std::string>& toks) {
+  int m = 0;
+  for (const auto& t : toks)
+    if (is_slot(t)) m = std::max(m, slot_index(t) + 1);
+  return m;
+}
+
+int num_counts(const std::vector<std::string>& toks) {
+  int m = 0;
+  for (const auto& t : toks)
+    if (is_count(t)) m = std::max(m, std::stoi(t.substr(1)));
+  return m;
+}
+
+std::vector<std::string> shifted(const std::vector<std::string>& toks, int slots, int counts) {
+  std::vector<std::string> out;
+  for (const auto& t : toks) {
+    if (is_slot(t)) out.push_back("@" + std::to_string(slot_index(t) + slots));
+    else if (is_count(t)) out.push_back("#" + std::to_string(std::stoi(t.substr(1)) + counts));
+    else out.push_back(t);
+  }
+  return out;
+}
+
+std::vector<std::string> words(std::string_view s) {
+  std::vector<std::string> out;
+  std::istringstream in{std::string(s)};
+  for (std::string w; in >> w;) out.push_back(w);
+  return out;
+}
+
+}  // namespace
+
+corpus build_corpus(const std::string& data_dir, const corpus_options& o) {
+  auto csv = data::parse_lifted_csv(read_file(data_dir + "/lang2ltl_lifted/symbolic_batch12_noperm.csv"));
+  if (!csv.ok()) throw error(error::kind::input, "lifted CSV: " + csv.message());
+  std::vector<data::lifted_example> rows = csv.value;
+  corpus c;
+  if (!o.split.empty()) {
+    auto tsv = data::parse_split_tsv(data::gunzip(
+        read_file(data_dir + "/lang2ltl_lifted/splits/" + o.split + ".test.tsv.gz")));
+    if (!tsv.ok()) throw error(error::kind::input, "split " + o.split + ": " + tsv.message());
+    c.held = data::held_out_by(rows, tsv.value);
+    rows = data::training_rows(rows, tsv.value);
+  }
+  // The permutation expansion of the paper is a no-op here: slots are numbered by first
+  // mention, so every permutation of a row gives the same (source, program) pair.
+  std::vector<pair_example> human;
+  for (const auto& r : rows) {
+    auto cmd = nlp::tokenize_lifted(r.utterance);
+    auto prog = nlp::program_for_formula(r.ltl, cmd, o.style, r.pattern_type);
+    if (!prog) {
+      ++c.skipped_rows;
+      continue;
+    }
+    human.push_back({cmd.tokens, *prog, r.pattern_type, data::num_props(r)});
+  }
+  c.human_rows = human.size();
+  for (int rep = 0; rep < o.human_repeat; ++rep)
+    c.examples.insert(c.examples.end(), human.begin(), human.end());
+
+  std::mt19937_64 rng(o.seed);
+  // list-length variants, never of a held-out (pattern, n) nor a held-out type
+  if (o.style == nlp::target_style::macro) {
+    for (const auto& e : human) {
+      if (!is_list_pattern(e.pattern)) continue;
+      for (int k = 1; k <= o.max_list; ++k) {
+        if (k == e.n || c.held.excludes(e.pattern, k)) continue;
+        if (k == 1 && (e.pattern == "sequenced_visit" || e.pattern == "ordered_visit" ||
+                       e.pattern == "strictly_ordered_visit"))
+          continue;
+        pair_example v;
+        if (list_variant(e, k, v)) {
+          c.examples.push_back(std::move(v));
+          ++c.synthetic;
+        }
+      }
+    }
+  }
+  // and / or compositions of two training rows
+  static const std::vector<std::string> and_words{"and", "and also", "in addition", "but",
+                                                  "also", "and then also", "additionally"};
+  static const std::vector<std::string> or_words{"or", "or alternatively", "alternatively",
+                                                 "or else", "otherwise"};
+  if (!human.empty()) {
+    std::uniform_int_distribution<std::size_t> pick(0, human.size() - 1);
+    std::bernoulli_distribution use_or(0.35);
+    for (int i = 0; i < o.compositions; ++i) {
+      const auto& a = human[pick(rng)];
+      const auto& b = human[pick(rng)];
+      int sa = num_slots(a.source), ca = num_counts(a.source);
+      if (sa + num_slots(b.source) > nlp::max_slots || ca + num_counts(b.source) > nlp::max_counts)
+        continue;
+      bool is_or = use_or(rng);
+      const auto& conj = is_or ? or_words : and_words;
+      pair_example e;
+      e.source = a.source;
+      auto w = words(conj[rng() % conj.size()]);
+      e.source.insert(e.source.end(), w.begin(), w.end());
+      auto bs = shifted(b.source, sa, ca);
+      e.source.insert(e.source.end(), bs.begin(), bs.end());
+      e.program = {is_or ? "|" : "&"};
+      e.program.insert(e.program.end(), a.program.begin(), a.program.end());
+      auto bp = shifted(b.program, sa, ca);
+      e.program.insert(e.program.end(), bp.begin(), bp.end());
+      e.pattern = a.pattern + (is_or ? "|" : "&") + b.pattern;
+      c.examples.push_back(std::move(e));
+      ++c.synthetic;
+    }
+  }
+  return c;
+}
+
+nlp::vocabulary build_vocabulary(const corpus& c) {
+  nlp::vocabulary v;
+  for (int i = 0; i < nlp::max_slots; ++i) v.add("@" + std::to_string(i));
+  for (int i = 1; i <= nlp::max_counts; ++i) v.add("#" + std::to_string(i));
+  std::set<std::string> ws;
+  for (const auto& e : c.examples)
+    for (const auto& t : e.source) ws.insert(t);
+  for (const auto& w : ws) v.add(w);
+  return v;
+}
+
+}  // namespace lang2ltl::training

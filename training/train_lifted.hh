@@ -1,0 +1,49 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// \file
+/// Training the lifted translator with libtorch (training/; this header does not include
+/// torch, so apps/train.cc can call it): `train_lifted` runs seeded, resumable training with a
+/// progress bar and exports the weights in our format; `write_tiny_fixture` writes the parity
+/// test's random model and libtorch's logits for it.
+
+#include <cstdint>
+#include <iosfwd>
+#include <string>
+
+#include "lang2ltl/nlp/program.hh"
+
+namespace lang2ltl::training {
+
+struct train_options {
+  std::string data_dir;          ///< the shared data folder (holding lang2ltl_lifted/)
+  std::string split;             ///< empty: all human data (the default model)
+  std::string out;               ///< the exported weights file
+  std::string work_dir;          ///< checkpoints and logs
+  bool resume = false;           ///< continue from work_dir's checkpoint
+  int threads = 1;
+  int epochs = 10;
+  int batch = 64;
+  float lr = 2e-3f;
+  float word_dropout = 0.1f;     ///< words replaced by <unk> during training
+  float dropout = 0.2f;
+  std::uint64_t seed = 1;
+  int emb = 128;
+  int enc_hidden = 128;
+  int enc_layers = 1;
+  int dec_hidden = 128;
+  int dec_layers = 1;
+  int compositions = 1500;
+  int human_repeat = 2;          ///< each human row appears this many times per epoch
+  nlp::target_style style = nlp::target_style::macro;
+  bool progress = true;          ///< the progress bar on `log`
+};
+
+/// Trains and exports; returns 0. Progress and a summary go to `log`. Throws lang2ltl::error
+/// on unreadable data or checkpoints.
+int train_lifted(const train_options& options, std::ostream& log);
+
+/// Writes `dir`/tiny.l2lw (a tiny random model) and `dir`/logits.txt (libtorch's logits for a
+/// few teacher-forced inputs) for tests/model/seq2seq_parity_test.cc.
+void write_tiny_fixture(const std::string& dir, std::uint64_t seed = 7);
+
+}  // namespace lang2ltl::training

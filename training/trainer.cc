@@ -1,0 +1,377 @@
+// SPDX-License-Identifier: MIT
+// The libtorch side of the lifted translator: the network (mirroring model/seq2seq.hh), the
+// training loop (length-bucketed batches, seeded, resumable checkpoints, progress bar) and the
+// export to our weights format. The only translation unit that includes torch.
+#include <torch/torch.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <numeric>
+#include <random>
+#include <sstream>
+
+#include "lang2ltl/core/error.hh"
+#include "lang2ltl/model/weights.hh"
+#include "lifted_corpus.hh"
+#include "train_lifted.hh"
+
+namespace lang2ltl::training {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct net_config {
+  int vocab_in, vocab_out, emb, enc_hidden, enc_layers, dec_hidden, dec_layers;
+  float dropout;
+};
+
+// Tensor names and shapes: the table of docs/formats/weights.md.
+struct lifted_net_impl : torch::nn::Module {
+  net_config c;
+  torch::nn::Embedding enc_emb{nullptr}, dec_emb{nullptr};
+  torch::nn::GRU enc{nullptr}, dec{nullptr};
+  torch::nn::Linear bridge{nullptr}, attn{nullptr}, combine{nullptr}, out{nullptr};
+  torch::nn::Dropout drop{nullptr};
+
+  explicit lifted_net_impl(const net_config& cfg) : c(cfg) {
+    using namespace torch::nn;
+    enc_emb = register_module("enc_embedding", Embedding(EmbeddingOptions(c.vocab_in, c.emb)));
+    dec_emb = register_module("dec_embedding", Embedding(EmbeddingOptions(c.vocab_out, c.emb)));
+    enc = register_module("enc_gru", GRU(GRUOptions(c.emb, c.enc_hidden)
+                                             .num_layers(c.enc_layers)
+                                             .bidirectional(true)
+                                             .batch_first(true)
+                                             .dropout(c.enc_layers > 1 ? c.dropout : 0.0)));
+    dec = register_module("dec_gru", GRU(GRUOptions(c.emb, c.dec_hidden)
+                                             .num_layers(c.dec_layers)
+                                             .batch_first(true)
+                                             .dropout(c.dec_layers > 1 ? c.dropout : 0.0)));
+    bridge = register_module("bridge", Linear(2 * c.enc_hidden, c.dec_hidden));
+    attn = register_module("attn", Linear(LinearOptions(c.dec_hidden, 2 * c.enc_hidden).bias(false)));
+    combine = register_module("combine", Linear(c.dec_hidden + 2 * c.enc_hidden, c.dec_hidden));
+    out = register_module("out", Linear(c.dec_hidden, c.vocab_out));
+    drop = register_module("drop", Dropout(c.dropout));
+  }
+
+  // src: (B, Ts) int64, 0-padded; src_len: (B) int64 on CPU; tgt_in: (B, Tt). -> (B, Tt, V)
+  torch::Tensor forward(const torch::Tensor& src, const torch::Tensor& src_len,
+                        const torch::Tensor& tgt_in) {
+    namespace rnn = torch::nn::utils::rnn;
+    const auto Ts = src.size(1);
+    auto e = drop(enc_emb(src));
+    auto packed = rnn::pack_padded_sequence(e, src_len, /*batch_first=*/true,
+                                            /*enforce_sorted=*/false);
+    auto [out_packed, hn] = enc->forward_with_packed_input(packed);
+    auto mem = std::get<0>(rnn::pad_packed_sequence(out_packed, true, 0.0, Ts));
+    auto last = torch::cat({hn[hn.size(0) - 2], hn[hn.size(0) - 1]}, 1);
+    auto h0 = torch::tanh(bridge(last)).unsqueeze(0).repeat({c.dec_layers, 1, 1}).contiguous();
+    auto d = drop(dec_emb(tgt_in));
+    auto dout = std::get<0>(dec(d, h0));
+    auto q = attn(dout);
+    auto scores = torch::bmm(q, mem.transpose(1, 2));
+    scores = scores.masked_fill((src == 0).unsqueeze(1), -1e9);
+    auto alpha = torch::softmax(scores, -1);
+    auto ctx = torch::bmm(alpha, mem);
+    auto o = torch::tanh(combine(drop(torch::cat({dout, ctx}, -1))));
+    return out(drop(o));
+  }
+};
+TORCH_MODULE_IMPL(lifted_net, lifted_net_impl);
+
+std::string export_name(const std::string& torch_name) {
+  auto replace_prefix = [&](const std::string& from, const std::string& to) -> std::string {
+    return torch_name.rfind(from, 0) == 0 ? to + torch_name.substr(from.size()) : std::string{};
+  };
+  if (torch_name == "enc_embedding.weight") return "enc.embedding";
+  if (torch_name == "dec_embedding.weight") return "dec.embedding";
+  if (auto s = replace_prefix("enc_gru.", "enc.gru."); !s.empty()) return s;
+  if (auto s = replace_prefix("dec_gru.", "dec.gru."); !s.empty()) return s;
+  return torch_name;
+}
+
+model::weights export_weights(lifted_net& net, std::map<std::string, std::string> meta) {
+  model::weights w;
+  const auto& c = net->c;
+  meta["architecture"] = "bigru-attn-gru";
+  meta["vocab_in"] = std::to_string(c.vocab_in);
+  meta["vocab_out"] = std::to_string(c.vocab_out);
+  meta["emb"] = std::to_string(c.emb);
+  meta["enc_hidden"] = std::to_string(c.enc_hidden);
+  meta["enc_layers"] = std::to_string(c.enc_layers);
+  meta["dec_hidden"] = std::to_string(c.dec_hidden);
+  meta["dec_layers"] = std::to_string(c.dec_layers);
+  w.meta = std::move(meta);
+  torch::NoGradGuard ng;
+  for (const auto& p : net->named_parameters()) {
+    auto t = p.value().detach().to(torch::kFloat32).contiguous();
+    model::tensor mt;
+    for (auto d : t.sizes()) mt.shape.push_back(d);
+    mt.data.assign(t.data_ptr<float>(), t.data_ptr<float>() + t.numel());
+    w.tensors.emplace(export_name(p.key()), std::move(mt));
+  }
+  return w;
+}
+
+struct encoded_example {
+  std::vector<std::int64_t> src, tgt;  // tgt: <s> program </s>
+};
+
+struct batch_tensors {
+  torch::Tensor src, src_len, tgt_in, tgt_out;
+};
+
+batch_tensors make_batch(const std::vector<encoded_example>& ex, std::span<const std::size_t> idx,
+                         float word_dropout, std::int64_t first_word, std::mt19937_64& rng) {
+  const auto B = static_cast<std::int64_t>(idx.size());
+  std::int64_t Ts = 1, Tt = 1;
+  for (auto i : idx) {
+    Ts = std::max<std::int64_t>(Ts, static_cast<std::int64_t>(ex[i].src.size()));
+    Tt = std::max<std::int64_t>(Tt, static_cast<std::int64_t>(ex[i].tgt.size()) - 1);
+  }
+  auto src = torch::zeros({B, Ts}, torch::kInt64);
+  auto len = torch::zeros({B}, torch::kInt64);
+  auto tin = torch::zeros({B, Tt}, torch::kInt64);
+  auto tout = torch::zeros({B, Tt}, torch::kInt64);
+  auto s = src.accessor<std::int64_t, 2>();
+  auto l = len.accessor<std::int64_t, 1>();
+  auto ti = tin.accessor<std::int64_t, 2>();
+  auto to = tout.accessor<std::int64_t, 2>();
+  std::uniform_real_distribution<float> u(0.f, 1.f);
+  for (std::int64_t b = 0; b < B; ++b) {
+    const auto& e = ex[idx[b]];
+    for (std::size_t t = 0; t < e.src.size(); ++t) {
+      auto id = e.src[t];
+      if (word_dropout > 0 && id >= first_word && u(rng) < word_dropout) id = nlp::vocabulary::unk_id;
+      s[b][static_cast<std::int64_t>(t)] = id;
+    }
+    l[b] = static_cast<std::int64_t>(e.src.size());
+    for (std::size_t t = 0; t + 1 < e.tgt.size(); ++t) {
+      ti[b][static_cast<std::int64_t>(t)] = e.tgt[t];
+      to[b][static_cast<std::int64_t>(t)] = e.tgt[t + 1];
+    }
+  }
+  return {src, len, tin, tout};
+}
+
+std::string format_duration(double s) {
+  std::ostringstream o;
+  int t = static_cast<int>(s + 0.5);
+  if (t >= 3600) o << t / 3600 << "h";
+  if (t >= 60) o << (t / 60) % 60 << "m";
+  o << t % 60 << "s";
+  return o.str();
+}
+
+std::string join_lines(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& t : v) s += t + "\n";
+  return s;
+}
+
+}  // namespace
+
+int train_lifted(const train_options& o, std::ostream& log) {
+  torch::manual_seed(static_cast<std::uint64_t>(o.seed));
+  torch::set_num_threads(std::max(1, o.threads));
+  corpus_options co;
+  co.split = o.split;
+  co.style = o.style;
+  co.seed = o.seed;
+  co.compositions = o.compositions;
+  co.human_repeat = o.human_repeat;
+  auto corp = build_corpus(o.data_dir, co);
+  auto vocab = build_vocabulary(corp);
+  const auto first_word = static_cast<std::int64_t>(2 + nlp::max_slots + nlp::max_counts);
+  std::vector<encoded_example> ex;
+  ex.reserve(corp.examples.size());
+  for (const auto& e : corp.examples) {
+    encoded_example x;
+    for (const auto& t : e.source) x.src.push_back(vocab.id(t));
+    if (x.src.empty()) x.src.push_back(nlp::vocabulary::unk_id);
+    x.tgt.push_back(nlp::program_bos);
+    for (const auto& t : e.program) x.tgt.push_back(nlp::program_token_id(t));
+    x.tgt.push_back(nlp::program_eos);
+    ex.push_back(std::move(x));
+  }
+  log << "lifted corpus" << (o.split.empty() ? std::string(" (all human data)") : " (split " + o.split + ")")
+      << ": " << corp.human_rows << " human rows (" << corp.skipped_rows << " skipped), "
+      << corp.synthetic << " synthetic, " << ex.size() << " examples per epoch, vocabulary "
+      << vocab.size() << "\n";
+
+  net_config cfg{static_cast<int>(vocab.size()), static_cast<int>(nlp::program_tokens().size()),
+                 o.emb, o.enc_hidden, o.enc_layers, o.dec_hidden, o.dec_layers, o.dropout};
+  lifted_net net(cfg);
+  torch::optim::Adam opt(net->parameters(), torch::optim::AdamOptions(o.lr));
+
+  fs::create_directories(o.work_dir);
+  const std::string ckpt = o.work_dir + "/checkpoint.pt";
+  const std::string ckpt_meta = o.work_dir + "/checkpoint.txt";
+  std::mt19937_64 rng(o.seed);
+  int start_epoch = 0;
+  if (o.resume && fs::exists(ckpt) && fs::exists(ckpt_meta)) {
+    torch::serialize::InputArchive ar;
+    ar.load_from(ckpt);
+    torch::serialize::InputArchive mar, oar;
+    ar.read("model", mar);
+    ar.read("optimizer", oar);
+    net->load(mar);
+    opt.load(oar);
+    std::ifstream m(ckpt_meta);
+    std::size_t vsize = 0;
+    m >> start_epoch >> vsize >> rng;
+    if (!m || vsize != vocab.size())
+      throw error(error::kind::model, "checkpoint " + ckpt_meta + " does not match this corpus");
+    log << "resuming after epoch " << start_epoch << "\n";
+  }
+
+  // length buckets: sort by source length (random tie-break), cut into batches
+  auto t_start = std::chrono::steady_clock::now();
+  std::size_t seen_total = 0;
+  const std::size_t n_batches_epoch = (ex.size() + o.batch - 1) / o.batch;
+  const std::size_t total_batches = n_batches_epoch * static_cast<std::size_t>(o.epochs - start_epoch);
+  std::size_t batches_done = 0;
+  for (int epoch = start_epoch; epoch < o.epochs; ++epoch) {
+    net->train();
+    // learning rate: constant, then halved for each of the last three epochs
+    const int decays = std::max(0, epoch - (o.epochs - 3) + 1);
+    const float lr = o.lr * std::pow(0.5f, static_cast<float>(decays));
+    for (auto& g : opt.param_groups()) static_cast<torch::optim::AdamOptions&>(g.options()).lr(lr);
+
+    std::vector<std::size_t> order(ex.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::shuffle(order.begin(), order.end(), rng);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](auto a, auto b) { return ex[a].src.size() < ex[b].src.size(); });
+    std::vector<std::pair<std::size_t, std::size_t>> batches;
+    for (std::size_t i = 0; i < order.size(); i += o.batch)
+      batches.emplace_back(i, std::min(order.size(), i + o.batch));
+    std::shuffle(batches.begin(), batches.end(), rng);
+    double loss_sum = 0;
+    std::size_t loss_n = 0;
+    auto t_epoch = std::chrono::steady_clock::now();
+    for (std::size_t bi = 0; bi < batches.size(); ++bi) {
+      auto [b0, b1] = batches[bi];
+      auto bt = make_batch(ex, std::span(order).subspan(b0, b1 - b0), o.word_dropout, first_word, rng);
+      opt.zero_grad();
+      auto logits = net->forward(bt.src, bt.src_len, bt.tgt_in);
+      auto loss = torch::nn::functional::cross_entropy(
+          logits.reshape({-1, cfg.vocab_out}), bt.tgt_out.reshape({-1}),
+          torch::nn::functional::CrossEntropyFuncOptions().ignore_index(0));
+      loss.backward();
+      torch::nn::utils::clip_grad_norm_(net->parameters(), 1.0);
+      opt.step();
+      loss_sum += loss.item<double>();
+      ++loss_n;
+      seen_total += b1 - b0;
+      ++batches_done;
+      if (o.progress && (bi % 5 == 0 || bi + 1 == batches.size())) {
+        double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+        double eps = seen_total / std::max(el, 1e-9);
+        double eta = el / batches_done * (total_batches - batches_done);
+        int filled = static_cast<int>(30.0 * (bi + 1) / batches.size());
+        log << "\repoch " << epoch + 1 << "/" << o.epochs << " [" << std::string(filled, '#')
+            << std::string(30 - filled, '.') << "] loss " << std::fixed << std::setprecision(4)
+            << loss_sum / loss_n << "  " << std::setprecision(0) << eps << " ex/s  ETA "
+            << format_duration(eta) << "   " << std::flush;
+      }
+    }
+    double ep_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_epoch).count();
+    log << "\nepoch " << epoch + 1 << " done: loss " << std::setprecision(4) << loss_sum / loss_n
+        << ", " << format_duration(ep_s) << "\n";
+    // checkpoint (atomic replace)
+    {
+      torch::serialize::OutputArchive ar, mar, oar;
+      net->save(mar);
+      opt.save(oar);
+      ar.write("model", mar);
+      ar.write("optimizer", oar);
+      ar.save_to(ckpt + ".tmp");
+      std::ofstream m(ckpt_meta + ".tmp");
+      m << epoch + 1 << " " << vocab.size() << "\n" << rng << "\n";
+      m.close();
+      fs::rename(ckpt + ".tmp", ckpt);
+      fs::rename(ckpt_meta + ".tmp", ckpt_meta);
+    }
+  }
+  double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  net->eval();
+  std::map<std::string, std::string> meta;
+  meta["model"] = "lifted_translator";
+  meta["split"] = o.split.empty() ? "all" : o.split;
+  meta["seed"] = std::to_string(o.seed);
+  meta["epochs"] = std::to_string(o.epochs);
+  meta["target_style"] = o.style == nlp::target_style::macro ? "macro" : "raw";
+  meta["examples_per_epoch"] = std::to_string(ex.size());
+  meta["human_rows"] = std::to_string(corp.human_rows);
+  meta["compositions"] = std::to_string(o.compositions);
+  meta["human_repeat"] = std::to_string(o.human_repeat);
+  meta["train_seconds"] = std::to_string(static_cast<int>(total_s));
+  meta["source_vocab"] = join_lines(vocab.tokens());
+  std::vector<std::string> out_tokens(nlp::program_tokens().begin(), nlp::program_tokens().end());
+  meta["program_vocab"] = join_lines(out_tokens);
+  auto w = export_weights(net, meta);
+  if (auto parent = fs::path(o.out).parent_path(); !parent.empty()) fs::create_directories(parent);
+  model::save_weights(w, o.out);
+  log << "wrote " << o.out << " (" << w.num_parameters() << " parameters) after "
+      << format_duration(total_s) << " of training\n";
+  return 0;
+}
+
+void write_tiny_fixture(const std::string& dir, std::uint64_t seed) {
+  torch::manual_seed(seed);
+  net_config cfg{20, static_cast<int>(nlp::program_tokens().size()), 8, 6, 2, 10, 2, 0.0f};
+  lifted_net net(cfg);
+  net->eval();
+  torch::NoGradGuard ng;
+  // make biases non-trivial so the parity test sees them
+  for (auto& p : net->named_parameters())
+    if (p.key().find("bias") != std::string::npos) p.value().uniform_(-0.5, 0.5);
+  std::mt19937_64 rng(seed);
+  std::vector<std::vector<std::int64_t>> sources{{2, 5, 7, 19, 3}, {4}, {9, 8, 7, 6, 5, 4, 3, 2, 11}};
+  std::vector<std::int64_t> tgt{nlp::program_bos, 5, 9, 20, 33, 40};
+  fs::create_directories(dir);
+  std::ofstream out(dir + "/logits.txt");
+  out << "# libtorch logits of tiny.l2lw for teacher-forced targets (training/trainer.cc)\n";
+  out << std::setprecision(9);
+  // batched forward, padded: checks masking and packing against the one-by-one results
+  const auto B = static_cast<std::int64_t>(sources.size());
+  std::int64_t Ts = 0;
+  for (auto& s : sources) Ts = std::max<std::int64_t>(Ts, static_cast<std::int64_t>(s.size()));
+  auto src = torch::zeros({B, Ts}, torch::kInt64);
+  auto len = torch::zeros({B}, torch::kInt64);
+  for (std::int64_t b = 0; b < B; ++b) {
+    for (std::size_t t = 0; t < sources[b].size(); ++t) src[b][static_cast<long>(t)] = sources[b][t];
+    len[b] = static_cast<std::int64_t>(sources[b].size());
+  }
+  auto tin = torch::tensor(tgt, torch::kInt64).unsqueeze(0).repeat({B, 1});
+  auto batched = net->forward(src, len, tin);
+  for (std::int64_t b = 0; b < B; ++b) {
+    auto s1 = torch::tensor(sources[b], torch::kInt64).unsqueeze(0);
+    auto l1 = torch::tensor(std::vector<std::int64_t>{static_cast<std::int64_t>(sources[b].size())},
+                            torch::kInt64);
+    auto single = net->forward(s1, l1, tin.slice(0, 0, 1))[0];
+    if (!torch::allclose(single, batched[b], 1e-4, 1e-5))
+      throw error(error::kind::internal, "tiny fixture: batched and single logits differ");
+    out << "case\nsrc";
+    for (auto id : sources[b]) out << " " << id;
+    out << "\ntgt";
+    for (auto id : tgt) out << " " << id;
+    out << "\n";
+    for (std::int64_t t = 0; t < single.size(0); ++t) {
+      out << "logits";
+      auto row = single[t].contiguous();
+      for (std::int64_t v = 0; v < row.size(0); ++v) out << " " << row[v].item<float>();
+      out << "\n";
+    }
+  }
+  std::map<std::string, std::string> meta{{"model", "tiny_parity_fixture"}, {"seed", std::to_string(seed)}};
+  model::save_weights(export_weights(net, meta), dir + "/tiny.l2lw");
+}
+
+}  // namespace lang2ltl::training
