@@ -1,8 +1,17 @@
 #!/usr/bin/env bash
-# The main job on a bundled example: sets up, builds, then runs lang2ltl on examples/.
+# The main job on a bundled example: sets up, builds, then runs lang2ltl end to end on the
+# project's own example map (examples/lab.json): the pattern catalogue, formula tools, the
+# lifted translator, and planning with a plan and with a proven impossibility.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 bash scripts/build.sh
-set -x
-./build/lang2ltl patterns --lbt | head -20
+run() { echo; echo "\$ lang2ltl $*"; ./build/lang2ltl "$@" || true; }
+run patterns --lbt --max-n 2
+run automaton 'G(a -> F b) & F c' --stats --json
+run equiv 'G(a -> F b)' '& G i a F b G ! a'
+run translate --lifted "go to a, then b, and always avoid c"
+run translate --lifted "visit a at least six times but never go to b"
+run plan --map examples/lab.json --ltl 'F workbench & F coffee_machine & G !server_room'
+run plan --map examples/lab.json --ltl 'G F charging_dock & G F printer' --json
+run plan --map examples/lab.json --ltl 'F (printer & stairs)'
