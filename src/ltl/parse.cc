@@ -5,6 +5,8 @@
 // with Spot's precedences. The first error stops a reader (one located diagnostic).
 #include "lang2ltl/ltl/parse.hh"
 
+#include "ascii.hh"
+
 #include <algorithm>
 #include <array>
 #include <cstring>
@@ -490,20 +492,7 @@ constexpr keyword keywords[] = {
     {"\xE2\xA4\x87", tk::unsupported, "PSL suffix implication"},  // ⤇
 };
 
-bool iequal(std::string_view a, std::string_view b) {
-  if (a.size() != b.size())
-    return false;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    char x = a[i], y = b[i];
-    if (x >= 'A' && x <= 'Z')
-      x = static_cast<char>(x - 'A' + 'a');
-    if (y >= 'A' && y <= 'Z')
-      y = static_cast<char>(y - 'A' + 'a');
-    if (x != y)
-      return false;
-  }
-  return true;
-}
+using detail::iequal;
 
 // Length of the bare proposition starting at s[i] under Spot's two lexer states (0 if none).
 std::size_t ap_length(std::string_view s, std::size_t i, bool after_prop) {

@@ -3,6 +3,8 @@
 // that deep formulas built programmatically cannot overflow the call stack.
 #include "lang2ltl/ltl/print.hh"
 
+#include "ascii.hh"
+
 #include <cstring>
 #include <ostream>
 #include <string_view>
@@ -16,20 +18,7 @@ bool is_word_char(char c) {
          || c == '.';
 }
 
-bool iequal(std::string_view a, std::string_view b) {
-  if (a.size() != b.size())
-    return false;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    char x = a[i], y = b[i];
-    if (x >= 'A' && x <= 'Z')
-      x = static_cast<char>(x - 'A' + 'a');
-    if (y >= 'A' && y <= 'Z')
-      y = static_cast<char>(y - 'A' + 'a');
-    if (x != y)
-      return false;
-  }
-  return true;
-}
+using detail::iequal;
 
 void write_quoted(std::string& out, std::string_view name) {
   out.push_back('"');
