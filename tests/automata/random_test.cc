@@ -162,8 +162,9 @@ TEST(Random, EquivalenceVerdictsAgreeWithEvaluator) {
       ASSERT_TRUE(lc.are_equivalent(f, formula::ff()));
     }
   }
-  EXPECT_GT(equivalent, 100u);
-  EXPECT_GT(different, 100u);
+  // Both kinds must be well represented: about 1 in 30 pairs each at least.
+  EXPECT_GT(equivalent, test::scaled(100));
+  EXPECT_GT(different, test::scaled(100));
 }
 
 }  // namespace
