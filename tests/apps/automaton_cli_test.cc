@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 // `lang2ltl automaton`: HOA, dot, stats (text and JSON), --ba, errors.
+#include "apps/cli_runner.hh"
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -9,22 +10,7 @@
 
 namespace {
 
-struct result {
-  int status = -1;
-  std::string out;
-};
-
-result run_cli(const std::string& args) {
-  const std::string cmd = std::string(L2L_BINARY_DIR) + "/lang2ltl " + args + " 2>&1";
-  result r;
-  FILE* p = popen(cmd.c_str(), "r");
-  char buf[4096];
-  std::size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
+lang2ltl::test::cli_result run_cli(const std::string& args) { return lang2ltl::test::run_lang2ltl(args + " 2>&1"); }
 
 TEST(AutomatonCli, StatsJson) {
   auto r = run_cli("automaton '& F a & F b F c' --stats --json");

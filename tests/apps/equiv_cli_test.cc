@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 // `lang2ltl equiv`: exit codes, the distinguishing word, batch mode and its errors.
+#include "apps/cli_runner.hh"
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -10,27 +11,15 @@
 
 namespace {
 
-struct result {
-  int status = -1;
-  std::string out;
-};
-
 // Runs the CLI with `args` (shell words) and optional stdin text.
-result run_cli(const std::string& args, const std::string& input = "") {
+lang2ltl::test::cli_result run_cli(const std::string& args, const std::string& input = "") {
   char tmpl[] = "/tmp/l2l_equiv_cli_XXXXXX";
   const int fd = mkstemp(tmpl);
   {
     std::ofstream f(tmpl);
     f << input;
   }
-  const std::string cmd = std::string(L2L_BINARY_DIR) + "/lang2ltl " + args + " < " + tmpl + " 2>&1";
-  result r;
-  FILE* p = popen(cmd.c_str(), "r");
-  char buf[4096];
-  std::size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  auto r = lang2ltl::test::run_lang2ltl(args + " < " + tmpl + " 2>&1");
   ::close(fd);
   std::remove(tmpl);
   return r;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // `lang2ltl eval`: the lifted replay on a real split (report files, the scorer check, exit
 // codes), the model source's clear refusal, bad arguments, and grounded scoring of JSONL files.
+#include "apps/cli_runner.hh"
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -17,21 +18,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct cli_result {
-  int status = -1;
-  std::string out;
-};
-
-cli_result run_eval_cli(const std::string& args) {
-  const std::string cmd = std::string(L2L_BINARY_DIR) + "/lang2ltl " + args + " 2>&1 </dev/null";
-  cli_result r;
-  FILE* p = popen(cmd.c_str(), "r");
-  char buf[4096];
-  std::size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
+lang2ltl::test::cli_result run_eval_cli(const std::string& args) {
+  return lang2ltl::test::run_lang2ltl(args + " 2>&1 </dev/null");
 }
 
 std::string slurp(const fs::path& p) {

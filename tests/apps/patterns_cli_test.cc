@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // `lang2ltl patterns`: output format, agreement with the dataset and the library, exit codes.
 // Runs the built executable.
+#include "apps/cli_runner.hh"
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -17,24 +18,8 @@
 
 namespace {
 
-struct run_result {
-  int code = -1;
-  std::string out;
-};
-
-// Runs `lang2ltl ARGS`, capturing standard output (standard error goes to `err_file`).
-run_result run(const std::string& args, const std::string& err_file = "/dev/null") {
-  const std::string cmd = std::string(L2L_BINARY_DIR "/lang2ltl ") + args + " 2>" + err_file;
-  run_result r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (pipe == nullptr)
-    return r;
-  char buf[4096];
-  std::size_t n;
-  while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) r.out.append(buf, n);
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+lang2ltl::test::cli_result run(const std::string& args, const std::string& err_file = "/dev/null") {
+  return lang2ltl::test::run_lang2ltl(args + " 2>" + err_file);
 }
 
 std::vector<std::string> lines(const std::string& text) {
@@ -74,7 +59,7 @@ std::set<std::string> dataset_formulas() {
 
 TEST(PatternsCli, DefaultLbtOutputIsTheDatasetCatalogue) {
   const auto r = run("patterns");
-  ASSERT_EQ(r.code, 0);
+  ASSERT_EQ(r.status, 0);
   const auto ls = lines(r.out);
   ASSERT_EQ(ls.size(), 48u);
   const auto entries = lang2ltl::ltl::catalogue(5, false);
@@ -95,7 +80,7 @@ TEST(PatternsCli, DefaultLbtOutputIsTheDatasetCatalogue) {
 TEST(PatternsCli, InfixOutputReadsAsTheSameFormulas) {
   const auto lbt = lines(run("patterns --lbt --all --max-n 6").out);
   const auto r = run("patterns --infix --all --max-n 6");
-  ASSERT_EQ(r.code, 0);
+  ASSERT_EQ(r.status, 0);
   const auto infix = lines(r.out);
   ASSERT_EQ(lbt.size(), infix.size());
   ASSERT_GT(lbt.size(), 48u);
@@ -114,7 +99,7 @@ TEST(PatternsCli, InfixOutputReadsAsTheSameFormulas) {
 
 TEST(PatternsCli, JsonListsEveryEntryWithItsFlag) {
   const auto r = run("patterns --json --all");
-  ASSERT_EQ(r.code, 0);
+  ASSERT_EQ(r.status, 0);
   const auto j = nlohmann::json::parse(r.out);
   ASSERT_TRUE(j.is_array());
   EXPECT_EQ(j.size(), 48u + 22u);  // 5 Menghi list patterns x n = 2..5, two pair patterns
@@ -136,7 +121,7 @@ TEST(PatternsCli, JsonListsEveryEntryWithItsFlag) {
 
 TEST(PatternsCli, MaxNBoundsListsAndCounts) {
   const auto r = run("patterns --max-n 7");
-  ASSERT_EQ(r.code, 0);
+  ASSERT_EQ(r.status, 0);
   std::size_t visits = 0, exact = 0, waits = 0;
   for (const auto& line : lines(r.out)) {
     const auto f = split_tabs(line);
@@ -155,13 +140,13 @@ TEST(PatternsCli, MaxNBoundsListsAndCounts) {
 }
 
 TEST(PatternsCli, ExitCodes) {
-  EXPECT_EQ(run("patterns --bogus").code, 2);
-  EXPECT_EQ(run("patterns --lbt --infix").code, 2);
-  EXPECT_EQ(run("patterns --max-n abc").code, 2);
-  EXPECT_EQ(run("patterns --max-n 101").code, 2);
+  EXPECT_EQ(run("patterns --bogus").status, 2);
+  EXPECT_EQ(run("patterns --lbt --infix").status, 2);
+  EXPECT_EQ(run("patterns --max-n abc").status, 2);
+  EXPECT_EQ(run("patterns --max-n 101").status, 2);
   const std::string err = std::string(L2L_BINARY_DIR) + "/patterns_cli_test.err";
   const auto r = run("patterns --max-n 0", err);
-  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.status, 2);
   EXPECT_TRUE(r.out.empty());
   std::ifstream in(err);
   std::string message((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -171,7 +156,7 @@ TEST(PatternsCli, ExitCodes) {
 
 TEST(PatternsCli, HelpDescribesThePatterns) {
   const auto r = run("patterns --help");
-  EXPECT_EQ(r.code, 0);
+  EXPECT_EQ(r.status, 0);
   for (const char* word : {"strictly_ordered_visit", "exact_restricted_avoidance",
                            "fair_patrolling", "--max-n", "--json", "Exit status"}) {
     EXPECT_NE(r.out.find(word), std::string::npos) << word;

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 // `lang2ltl plan` end to end: JSON fields, exit codes, and messages for bad input.
+#include "apps/cli_runner.hh"
 #include <gtest/gtest.h>
 
 #include <array>
@@ -12,22 +13,9 @@
 
 namespace {
 
-struct run_result {
-  int code = -1;
-  std::string out;  // stdout and stderr
-};
-
-run_result run_cli(const std::string& args, bool with_stderr = true) {
-  const std::string cmd = std::string(L2L_BINARY_DIR) + "/lang2ltl plan " + args +
-                          (with_stderr ? " 2>&1" : " 2>/dev/null");
-  run_result r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf;
-  for (std::size_t n; (n = fread(buf.data(), 1, buf.size(), p)) > 0;) r.out.append(buf.data(), n);
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+// Runs `lang2ltl plan ARGS`; the output holds stderr too unless with_stderr is false.
+lang2ltl::test::cli_result run_cli(const std::string& args, bool with_stderr = true) {
+  return lang2ltl::test::run_lang2ltl("plan " + args + (with_stderr ? " 2>&1" : " 2>/dev/null"));
 }
 
 std::string house() { return std::string(L2L_SHARED_DIR) + "/data/maps/indoor_house.json"; }
@@ -40,7 +28,7 @@ std::string temp_file(const std::string& name, const std::string& text) {
 
 TEST(PlanCli, PlanAsJson) {
   auto r = run_cli("--map " + house() + " --ltl 'F desk_a & F couch' --json", false);
-  ASSERT_EQ(r.code, 0) << r.out;
+  ASSERT_EQ(r.status, 0) << r.out;
   auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["status"], "plan");
   ASSERT_TRUE(j["prefix"].is_array());
@@ -56,13 +44,13 @@ TEST(PlanCli, PlanAsJson) {
 
 TEST(PlanCli, LbtInputAndRawSteps) {
   auto r = run_cli("--map " + house() + " --ltl '& F desk_a F couch' --steps raw --json", false);
-  ASSERT_EQ(r.code, 0) << r.out;
+  ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_EQ(nlohmann::json::parse(r.out)["status"], "plan");
 }
 
 TEST(PlanCli, UnsatAsJsonExitsOne) {
   auto r = run_cli("--map " + house() + " --ltl 'F kitchen_counter & G !doorway' --json", false);
-  ASSERT_EQ(r.code, 1) << r.out;
+  ASSERT_EQ(r.status, 1) << r.out;
   auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["status"], "unsat");
   EXPECT_EQ(j["cause"], "map_conflict");
@@ -75,7 +63,7 @@ TEST(PlanCli, UnsatAsJsonExitsOne) {
 
 TEST(PlanCli, HumanOutput) {
   auto r = run_cli("--map " + house() + " --ltl 'F table'");
-  ASSERT_EQ(r.code, 0) << r.out;
+  ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("walk: entrance hall_1 hall_2"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("then stay at: table"), std::string::npos) << r.out;
 }
@@ -84,27 +72,27 @@ TEST(PlanCli, BadMapNamesFileAndField) {
   const auto path = temp_file("bad.json", R"({"name": "x", "landmarks": {"a": {}},
   "graph": {"start": "s", "nodes": [{"id": "s", "landmark": "a"}], "edges": [["s", "t"]]}})");
   auto r = run_cli("--map " + path + " --ltl 'F a'");
-  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.out.find(path), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("line 2"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("graph.edges[0][1]: unknown node \"t\""), std::string::npos) << r.out;
 }
 
 TEST(PlanCli, OtherBadInputExitsTwo) {
-  EXPECT_EQ(run_cli("--map /nonexistent/map.json --ltl 'F a'").code, 2);
+  EXPECT_EQ(run_cli("--map /nonexistent/map.json --ltl 'F a'").status, 2);
   auto bad_formula = run_cli("--map " + house() + " --ltl 'F (a &'");
-  EXPECT_EQ(bad_formula.code, 2);
+  EXPECT_EQ(bad_formula.status, 2);
   EXPECT_NE(bad_formula.out.find("--ltl"), std::string::npos) << bad_formula.out;
   auto no_graph = run_cli("--map " + std::string(L2L_SHARED_DIR) + "/data/osm_landmarks/boston.json --ltl 'F citibank'");
-  EXPECT_EQ(no_graph.code, 2);
+  EXPECT_EQ(no_graph.status, 2);
   EXPECT_NE(no_graph.out.find("no \"graph\""), std::string::npos) << no_graph.out;
   auto command = run_cli("--map " + house() + " 'go to the couch'");
-  EXPECT_EQ(command.code, 2);
+  EXPECT_EQ(command.status, 2);
   EXPECT_NE(command.out.find("--ltl"), std::string::npos) << command.out;
-  EXPECT_EQ(run_cli("--map " + house() + " --ltl 'F couch' --steps sideways").code, 2);
+  EXPECT_EQ(run_cli("--map " + house() + " --ltl 'F couch' --steps sideways").status, 2);
   const auto utf8 = temp_file("utf8.json", "{\"caf\xc3\": {}}");
   auto bad_utf8 = run_cli("--map " + utf8 + " --ltl 'F a'");
-  EXPECT_EQ(bad_utf8.code, 2);
+  EXPECT_EQ(bad_utf8.status, 2);
   EXPECT_NE(bad_utf8.out.find("invalid UTF-8"), std::string::npos) << bad_utf8.out;
 }
 
