@@ -10,7 +10,7 @@ run() { echo; echo "\$ lang2ltl $*"; ./build/lang2ltl "$@" || true; }
 run patterns --lbt --max-n 2
 run automaton 'G(a -> F b) & F c' --stats --json
 run equiv 'G(a -> F b)' '& G i a F b G ! a'
-run translate --lifted "go to a, then b, and always avoid c"
+run translate --lifted "go to a then b but never c"
 run translate --lifted "visit a at least six times but never go to b"
 run plan --map examples/lab.json --ltl 'F workbench & F coffee_machine & G !server_room'
 run plan --map examples/lab.json --ltl 'G F charging_dock & G F printer' --json
