@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "data/shared_data.hh"
+
 #include <fstream>
 #include <map>
 #include <set>
@@ -12,24 +14,9 @@
 namespace lang2ltl::data {
 namespace {
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  EXPECT_TRUE(in) << "cannot open " << path;
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-const std::string k_lifted = std::string(L2L_SHARED_DIR) + "/data/lang2ltl_lifted/";
-
-const std::vector<lifted_example>& csv_rows() {
-  static const std::vector<lifted_example> rows = [] {
-    auto p = parse_lifted_csv(slurp(k_lifted + "symbolic_batch12_noperm.csv"));
-    EXPECT_TRUE(p.ok()) << p.message();
-    return p.value;
-  }();
-  return rows;
-}
+using test::csv_rows;
+using test::k_lifted;
+using test::slurp;
 
 std::vector<split_row> read_split(const std::string& name) {
   auto p = parse_split_tsv(gunzip(slurp(k_lifted + "splits/" + name + ".test.tsv.gz")));
