@@ -1,14 +1,16 @@
 // SPDX-License-Identifier: MIT
-// `lang2ltl plan --map M --ltl F [--json] [--steps entering|raw]`: a shortest walk on the map's
-// graph that satisfies F, or why there is none. Translating a COMMAND first is the pipeline's
-// job and will be added here when the pipeline lands.
+// `lang2ltl plan --map M (--ltl F | "COMMAND") [--json] [--steps entering|raw]`: a shortest walk
+// on the map's graph that satisfies F (or the command's grounded formula, translated by the
+// pipeline first), or why there is none.
+#include <optional>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "commands.hh"
+#include "common/pipeline_setup.hh"
 #include "lang2ltl/ltl/parse.hh"
 #include "lang2ltl/ltl/print.hh"
-#include "lang2ltl/maps/parse.hh"
+#include "lang2ltl/pipeline/json.hh"
 #include "lang2ltl/planning/plan.hh"
 
 namespace lang2ltl::apps {
@@ -17,6 +19,7 @@ namespace {
 struct plan_args {
   std::string map, ltl, command, steps = "entering";
   bool json = false, lbt = false, infix = false;
+  model_choice models;
 };
 
 ltl::formula read_formula(const plan_args& a) {
@@ -27,26 +30,9 @@ ltl::formula read_formula(const plan_args& a) {
   return p.value;
 }
 
-maps::semantic_map read_map(const std::string& path) {
-  auto m = maps::parse_semantic_map(read_file_or_stdin(path));
-  if (!m.ok()) throw usage_error(path + ": " + m.message());
-  if (!m.value.has_graph()) throw usage_error(path + ": the map has no \"graph\" to plan on");
-  return std::move(m.value);
-}
-
-nlohmann::json strings(const std::vector<std::string>& xs) {
-  nlohmann::json j = nlohmann::json::array();
-  for (const auto& x : xs) j.push_back(x);
-  return j;
-}
-
 int run(const plan_args& a) {
-  if (a.ltl.empty()) {
-    if (!a.command.empty()) {
-      throw usage_error(
-          "plan: translating a command is not available yet; give the formula with --ltl");
-    }
-    throw usage_error("plan: give the formula with --ltl (see --help)");
+  if (a.ltl.empty() == a.command.empty()) {
+    throw usage_error("plan: give the formula with --ltl or a COMMAND to translate, not both");
   }
   if (a.lbt && a.infix) throw usage_error("plan: give --lbt or --infix, not both");
   planning::plan_options opt;
@@ -55,49 +41,40 @@ int run(const plan_args& a) {
   } else if (a.steps != "entering") {
     throw usage_error("--steps: expected entering or raw, got \"" + a.steps + "\"");
   }
-  const auto f = read_formula(a);
-  const auto m = read_map(a.map);
-  for (const auto& w : m.warnings()) std::cerr << "lang2ltl: " << a.map << ": warning: " << to_string(w) << "\n";
-  const auto r = planning::plan(m, f, opt);
+  auto m = read_semantic_map(a.map);
+  if (!m.has_graph()) throw usage_error(a.map + ": the map has no \"graph\" to plan on");
+
+  std::optional<pipeline::translation> t;
+  std::optional<pipeline::prepared_map> prepared;
+  ltl::formula f;
+  if (!a.command.empty()) {
+    auto parts = load_pipeline_components(a.models);
+    prepared.emplace(std::move(m), parts->grounding);
+    t = pipeline::pipeline(parts).translate(a.command, &*prepared);
+    if (!t->formula) {
+      if (a.json) {
+        std::cout << pipeline::translation_json(*t) << "\n";
+      } else {
+        std::cout << "no plan: the command could not be grounded on this map\n";
+        for (const auto& w : t->warnings) std::cout << "  warning: " << w << "\n";
+      }
+      return exit_negative;
+    }
+    f = *t->formula;
+  } else {
+    f = read_formula(a);
+  }
+  const maps::semantic_map& map = prepared ? prepared->map() : m;
+  const auto r = planning::plan(map, f, opt);
 
   if (a.json) {
-    nlohmann::json props = nlohmann::json::object();
-    for (auto ap : f.atomic_propositions()) {
-      auto l = m.find_proposition(ap.ap_name());
-      props[ap.ap_name()] = l ? nlohmann::json(m.landmarks()[*l].key) : nlohmann::json(nullptr);
-    }
-    nlohmann::json visits = nlohmann::json::array();
-    for (const auto& v : r.visits) {
-      visits.push_back({{"landmark", v.landmark}, {"proposition", v.proposition}, {"node", v.node},
-                        {"position", v.position}, {"in_cycle", v.in_cycle}});
-    }
-    nlohmann::json conflict = nlohmann::json::array(), conflict_infix = nlohmann::json::array();
-    for (auto c : r.conflict) {
-      conflict.push_back(ltl::to_lbt(c));
-      conflict_infix.push_back(ltl::to_infix(c));
-    }
-    nlohmann::json j{{"status", planning::to_string(r.outcome)},
-                     {"ltl", ltl::to_lbt(f)},
-                     {"infix", ltl::to_infix(f)},
-                     {"propositions", props},
-                     {"map", m.name()},
-                     {"steps_semantics", a.steps},
-                     {"prefix", strings(r.prefix)},
-                     {"cycle", strings(r.cycle)},
-                     {"visits", visits},
-                     {"reason", r.reason},
-                     {"cause", planning::to_string(r.why)},
-                     {"conflict", conflict},
-                     {"conflict_infix", conflict_infix},
-                     {"conflict_minimal", r.conflict_minimal},
-                     {"obstacles", strings(r.obstacles)},
-                     {"missing_propositions", strings(r.missing_propositions)},
-                     {"warnings", strings(r.warnings)}};
-    if (r.ok()) {
-      j["length"] = r.steps();
-      j["optimal"] = r.optimal;
-    }
-    std::cout << j.dump() << "\n";
+    std::cout << pipeline::plan_json(map, f, r, a.steps, t ? &*t : nullptr) << "\n";
+  } else if (t) {
+    std::cout << "ltl: " << ltl::to_infix(f) << "\n";
+    if (!t->explanation.empty()) std::cout << "read-back: " << t->explanation << "\n";
+    for (const auto& w : t->warnings) std::cout << "warning: " << w << "\n";
+  }
+  if (a.json) {
   } else if (r.ok()) {
     std::cout << "plan: " << r.steps() << " positions" << (r.optimal ? " (shortest)" : "")
               << "\n  walk:";
@@ -144,7 +121,9 @@ command add_plan(CLI::App& root) {
   c.app->add_option("--ltl", args->ltl,
                     "the formula, infix or LBT (auto-detected); propositions are the map's "
                     "proposition names (desk_a for \"desk A\")");
-  c.app->add_option("COMMAND", args->command, "a command to translate first (not available yet)");
+  c.app->add_option("COMMAND", args->command,
+                    "a command to translate first (the pipeline of `translate --map`)");
+  add_model_options(c.app, args->models);
   c.app->add_flag("--json", args->json, "machine-readable output");
   c.app->add_flag("--lbt", args->lbt, "read --ltl as LBT only");
   c.app->add_flag("--infix", args->infix, "read --ltl as infix only");

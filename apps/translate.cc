@@ -1,15 +1,21 @@
 // SPDX-License-Identifier: MIT
-// `lang2ltl translate`: for now the lifted path only. `translate --lifted "go to a then b"`
-// prints the lifted formula in LBT; `--batch FILE` translates one command per line, in order,
-// on several threads. The grounded path (map, RER, REG) will be added beside `run_lifted`.
+// `lang2ltl translate`: the whole pipeline. `translate [--map M] "COMMAND" [--json]` prints the
+// grounded formula, the places and their landmarks, the lifted command and formula, the
+// patterns and the read-back; `--batch FILE.jsonl` does the same for one {"command", "map"}
+// object per line. `translate --lifted` runs the lifted translator alone (one command per line
+// with --batch).
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "commands.hh"
+#include "common/pipeline_setup.hh"
+#include "lang2ltl/ltl/print.hh"
 #include "lang2ltl/nlp/lifted_translator.hh"
+#include "lang2ltl/pipeline/json.hh"
 
 namespace lang2ltl::apps {
 
@@ -17,26 +23,26 @@ namespace {
 
 struct translate_args {
   bool lifted = false;
-  std::string model, split, batch, command;
+  model_choice models;
+  std::string map, batch, command;
   unsigned threads = 0;
   int beam = 1;
   bool json = false;
 };
 
-std::string lifted_model_path(const translate_args& a) {
-  if (!a.model.empty() && !a.split.empty()) throw usage_error("translate: give --model or --split, not both");
-  if (!a.model.empty()) return a.model;
-  const std::string name = a.split.empty() ? "default" : a.split;
-  auto path = project_home() + "/models/lifted_" + name + ".l2lw";
-  if (!std::filesystem::exists(path))
-    throw usage_error("translate: no shipped model for " +
-                      (a.split.empty() ? std::string("the default") : "split " + a.split) + " (" +
-                      path + ")");
-  return path;
+std::vector<std::string> read_lines(const std::string& path) {
+  std::istringstream in(read_file_or_stdin(path));
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(in, l);) {
+    if (!l.empty() && l.back() == '\r') l.pop_back();
+    lines.push_back(l);
+  }
+  return lines;
 }
 
 int run_lifted(const translate_args& a) {
-  auto tr = nlp::load_lifted_translator(lifted_model_path(a));
+  if (!a.map.empty()) throw usage_error("translate: --lifted takes no --map");
+  auto tr = nlp::load_lifted_translator(lifted_model_path(a.models));
   nlp::decode_options opt{.beam = a.beam};
   auto print = [&](const std::string& cmd, const nlp::lifted_translation& t) {
     if (a.json) {
@@ -48,14 +54,20 @@ int run_lifted(const translate_args& a) {
     }
   };
   if (!a.batch.empty()) {
-    std::istringstream in(read_file_or_stdin(a.batch));
+    // One formula per line, in order; a blank line gives a blank line (nothing to translate).
+    auto lines = read_lines(a.batch);
     std::vector<std::string> cmds;
-    for (std::string l; std::getline(in, l);) {
-      if (!l.empty() && l.back() == '\r') l.pop_back();
-      cmds.push_back(l);
-    }
+    for (const auto& l : lines)
+      if (l.find_first_not_of(" \t") != std::string::npos) cmds.push_back(l);
     auto out = tr.translate_batch(cmds, a.threads, opt);
-    for (std::size_t i = 0; i < cmds.size(); ++i) print(cmds[i], out[i]);
+    std::size_t k = 0;
+    for (const auto& l : lines) {
+      if (l.find_first_not_of(" \t") == std::string::npos) {
+        std::cout << (a.json ? "{}" : "") << "\n";
+      } else {
+        print(l, out[k++]);
+      }
+    }
     return exit_ok;
   }
   if (a.command.empty()) throw usage_error("translate: give a COMMAND or --batch FILE");
@@ -63,27 +75,169 @@ int run_lifted(const translate_args& a) {
   return exit_ok;
 }
 
+void print_text(const pipeline::translation& t) {
+  if (t.formula) {
+    std::cout << "ltl:         " << ltl::to_lbt(*t.formula) << "\n"
+              << "infix:       " << ltl::to_infix(*t.formula) << "\n";
+  } else {
+    std::cout << "ltl:         (none: not every place was grounded)\n";
+  }
+  for (const auto& p : t.places) {
+    std::cout << "place " << p.placeholder << ":     \"" << p.span.text << "\" [" << p.span.begin
+              << ", " << p.span.end << ") ";
+    if (p.span.kind == nlp::rer::span_kind::pronoun) std::cout << "(pronoun) ";
+    switch (p.status) {
+      case pipeline::place_status::grounded:
+        std::cout << "-> " << p.landmark << " (" << p.proposition << ")";
+        if (p.runner_up) {
+          std::cout << ", score " << p.score << ", runner-up " << p.runner_up->key << " "
+                    << p.runner_up->score;
+        }
+        break;
+      case pipeline::place_status::ambiguous: {
+        std::cout << "ambiguous:";
+        for (const auto& c : p.candidates) std::cout << " " << c << ";";
+        break;
+      }
+      case pipeline::place_status::unknown: std::cout << "unknown"; break;
+    }
+    std::cout << "\n";
+  }
+  std::cout << "lifted:      " << t.lifted_command << "\n"
+            << "lifted ltl:  " << t.lifted.ltl << "\n";
+  if (!t.patterns.empty()) {
+    std::cout << "patterns:   ";
+    for (const auto& p : t.patterns) std::cout << " " << p;
+    std::cout << " (" << t.pattern_shape << ")\n";
+  }
+  if (!t.explanation.empty()) std::cout << "read-back:   " << t.explanation << "\n";
+  for (const auto& w : t.warnings) std::cout << "warning:     " << w << "\n";
+}
+
+/// Maps read once per path, prepared for grounding.
+class map_cache {
+ public:
+  explicit map_cache(const pipeline::components& parts) : parts_(parts) {}
+  const pipeline::prepared_map* get(const std::string& path) {
+    auto it = maps_.find(path);
+    if (it != maps_.end()) return it->second.get();
+    auto m = std::make_unique<pipeline::prepared_map>(read_semantic_map(path), parts_.grounding);
+    return maps_.emplace(path, std::move(m)).first->second.get();
+  }
+
+ private:
+  const pipeline::components& parts_;
+  std::map<std::string, std::unique_ptr<pipeline::prepared_map>> maps_;
+};
+
+int run_batch(const translate_args& a, const pipeline::pipeline& pl, map_cache& maps) {
+  // Map paths inside the batch file are read relative to the batch file's folder.
+  const std::filesystem::path base =
+      a.batch == "-" ? std::filesystem::path() : std::filesystem::path(a.batch).parent_path();
+  const auto lines = read_lines(a.batch);
+  std::vector<pipeline::pipeline::request> requests;
+  std::vector<std::size_t> request_line;     // requests[k] came from lines[request_line[k]]
+  std::map<std::size_t, std::string> errors;  // line index -> message
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    if (lines[i].find_first_not_of(" \t") == std::string::npos) continue;
+    const std::string where = a.batch + ":" + std::to_string(i + 1) + ": ";
+    auto j = nlohmann::json::parse(lines[i], nullptr, false);
+    if (j.is_discarded() || !j.is_object()) {
+      errors[i] = where + "not a JSON object";
+      continue;
+    }
+    const char* field = j.contains("command") ? "command" : "text";
+    if (!j.contains(field) || !j[field].is_string()) {
+      errors[i] = where + "missing string field \"command\"";
+      continue;
+    }
+    const pipeline::prepared_map* map = nullptr;
+    try {
+      if (j.contains("map")) {
+        if (!j["map"].is_string()) throw usage_error("field \"map\" is not a string");
+        std::filesystem::path p = j["map"].get<std::string>();
+        if (p.is_relative() && !base.empty()) p = base / p;
+        map = maps.get(p.string());
+      } else if (!a.map.empty()) {
+        map = maps.get(a.map);
+      }
+    } catch (const std::exception& e) {
+      errors[i] = where + e.what();
+      continue;
+    }
+    requests.push_back({j[field].get<std::string>(), map});
+    request_line.push_back(i);
+  }
+  std::vector<bool> failed;
+  auto out = pl.translate_batch(requests, a.threads, &failed);
+  for (std::size_t k = 0; k < out.size(); ++k)
+    if (failed[k]) errors[request_line[k]] = a.batch + ":" + std::to_string(request_line[k] + 1) +
+                                             ": " + out[k].warnings.front();
+  // Every input line gets one output line, in order; bad lines get an error object.
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    if (lines[i].find_first_not_of(" \t") == std::string::npos) continue;
+    if (auto e = errors.find(i); e != errors.end()) {
+      std::cout << pipeline::error_json(e->second) << "\n";
+      if (k < request_line.size() && request_line[k] == i) ++k;
+      continue;
+    }
+    std::cout << pipeline::translation_json(out[k++]) << "\n";
+  }
+  for (const auto& [i, msg] : errors) std::cerr << "lang2ltl: " << msg << "\n";
+  return errors.empty() ? exit_ok : exit_error;
+}
+
+int run_pipeline(const translate_args& a) {
+  if (a.beam < 1) throw usage_error("--beam: must be at least 1");
+  auto parts = load_pipeline_components(a.models);
+  pipeline::pipeline pl(parts, {.decode = {.beam = a.beam}});
+  map_cache maps(*parts);
+  if (!a.batch.empty()) {
+    if (!a.command.empty()) throw usage_error("translate: give a COMMAND or --batch, not both");
+    return run_batch(a, pl, maps);
+  }
+  if (a.command.empty()) throw usage_error("translate: give a COMMAND or --batch FILE.jsonl");
+  const pipeline::prepared_map* map = a.map.empty() ? nullptr : maps.get(a.map);
+  const auto t = pl.translate(a.command, map);
+  if (a.json) {
+    std::cout << pipeline::translation_json(t) << "\n";
+  } else {
+    print_text(t);
+  }
+  return t.grounded() ? exit_ok : exit_negative;
+}
+
 }  // namespace
 
 command add_translate(CLI::App& root) {
   command c;
   auto a = std::make_shared<translate_args>();
-  c.app = root.add_subcommand("translate", "Translate a navigation command to LTL");
+  c.app = root.add_subcommand(
+      "translate",
+      "Translate a navigation command to LTL: find the places it names, ground them to the "
+      "map's landmarks, translate the lifted command, and print the grounded formula with a "
+      "read-back. Without --map, places become propositions named after their text.");
+  c.app->add_option("--map", a->map, "semantic map or landmark database (JSON), '-' for stdin");
   c.app->add_flag("--lifted", a->lifted,
                   "the command is lifted (places are the letters a b c d h j k l n o p q r s y z): "
                   "print the lifted formula in LBT");
-  c.app->add_option("--model", a->model, "lifted model file (default models/lifted_default.l2lw)");
-  c.app->add_option("--split", a->split,
-                    "use the shipped model trained on this split's training set (utt_0.2_SEED, ...)");
-  c.app->add_option("--batch", a->batch, "one command per line (- for stdin); one formula per line");
+  add_model_options(c.app, a->models);
+  c.app->add_option("--batch", a->batch,
+                    "translate every line of FILE (- for stdin): JSONL {\"command\", \"map\"} "
+                    "objects, one JSON answer per line; with --lifted, one lifted command per "
+                    "line and one formula per line");
   c.app->add_option("--threads", a->threads, "threads for --batch (0: all cores)");
-  c.app->add_option("--beam", a->beam, "beam size (1: greedy)")->check(CLI::Range(1, 64));
-  c.app->add_flag("--json", a->json, "one JSON object per command");
+  c.app->add_option("--beam", a->beam, "beam size of the lifted translator (1: greedy)")
+      ->check(CLI::Range(1, 64));
+  c.app->add_flag("--json", a->json, "one JSON object per command (DESIGN §4 fields)");
   c.app->add_option("command", a->command, "the command");
-  c.run = [a]() -> int {
-    if (!a->lifted) throw usage_error("translate: only --lifted is implemented yet");
-    return run_lifted(*a);
-  };
+  c.app->footer([] {
+    return std::string(
+        "Without --lifted, exit status 1 means some place could not be grounded (ambiguous or "
+        "unknown), so no grounded formula was given.");
+  });
+  c.run = [a]() -> int { return a->lifted ? run_lifted(*a) : run_pipeline(*a); };
   return c;
 }
 

@@ -86,14 +86,28 @@ TEST(PlanCli, OtherBadInputExitsTwo) {
   auto no_graph = run_cli("--map " + std::string(L2L_SHARED_DIR) + "/data/osm_landmarks/boston.json --ltl 'F citibank'");
   EXPECT_EQ(no_graph.status, 2);
   EXPECT_NE(no_graph.out.find("no \"graph\""), std::string::npos) << no_graph.out;
-  auto command = run_cli("--map " + house() + " 'go to the couch'");
-  EXPECT_EQ(command.status, 2);
-  EXPECT_NE(command.out.find("--ltl"), std::string::npos) << command.out;
+  auto both = run_cli("--map " + house() + " --ltl 'F couch' 'go to the couch'");
+  EXPECT_EQ(both.status, 2);
+  EXPECT_NE(both.out.find("not both"), std::string::npos) << both.out;
   EXPECT_EQ(run_cli("--map " + house() + " --ltl 'F couch' --steps sideways").status, 2);
   const auto utf8 = temp_file("utf8.json", "{\"caf\xc3\": {}}");
   auto bad_utf8 = run_cli("--map " + utf8 + " --ltl 'F a'");
   EXPECT_EQ(bad_utf8.status, 2);
   EXPECT_NE(bad_utf8.out.find("invalid UTF-8"), std::string::npos) << bad_utf8.out;
+}
+
+TEST(PlanCli, TranslatesACommandFirst) {
+  auto r = run_cli("--map " + house() + " --json 'go to the couch'", false);
+  ASSERT_EQ(r.status, 0) << r.out;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["status"], "plan");
+  EXPECT_EQ(j["ltl"], "F couch");
+  EXPECT_EQ(j["spans"][0]["landmark"], "couch");
+  EXPECT_EQ(j["cycle"].size(), 1u);
+  EXPECT_FALSE(j["explanation"].get<std::string>().empty());
+  bool visits_couch = false;
+  for (const auto& v : j["visits"]) visits_couch |= v["landmark"] == "couch";
+  EXPECT_TRUE(visits_couch) << r.out;
 }
 
 }  // namespace
