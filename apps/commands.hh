@@ -15,6 +15,8 @@ command add_patterns(CLI::App& root);
 command add_eval(CLI::App& root);
 command add_data(CLI::App& root);
 command add_train(CLI::App& root);
+/// `train rer`, added under `train` by add_train.
+command add_train_rer(CLI::App& train);
 command add_serve(CLI::App& root);
 
 }  // namespace lang2ltl::apps

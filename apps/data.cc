@@ -14,6 +14,9 @@
 #include "lang2ltl/data/splits.hh"
 #include "lang2ltl/data/synthetic.hh"
 #include "lang2ltl/ltl/patterns.hh"
+#include "lang2ltl/nlp/rer_corpus.hh"
+#include <filesystem>
+#include <nlohmann/json.hpp>
 
 namespace lang2ltl::apps {
 
@@ -46,6 +49,11 @@ struct data_args {
   bool in_order = false;
   // stats
   std::size_t samples = 2000;
+  // ground
+  std::string landmarks_dir;
+  std::string cities = "held-out";
+  std::string sentences = "eval";
+  int passes = 2;
 };
 
 std::string default_csv() {
@@ -252,6 +260,60 @@ int run_stats(const data_args& a) {
   return exit_ok;
 }
 
+// Grounded commands over city landmark databases, for the whole-system evaluation: the lifted
+// sentences of one part of the CSV (rows the RER never trained on, or a split's test rows)
+// filled with referring expressions of one half of the databases. Each line also names its map.
+int run_ground(const data_args& a) {
+  const std::string dir = a.landmarks_dir.empty()
+                              ? project_home() + "/../shared/data/osm_landmarks"
+                              : a.landmarks_dir;
+  auto dbs = nlp::rer::load_databases(dir);
+  if (dbs.empty()) throw usage_error("--landmarks: no *.json landmark database in " + dir);
+  std::vector<std::string> names;
+  for (const auto& d : dbs) names.push_back(d.name);
+  const auto halves = nlp::rer::split_databases(names);
+  std::vector<nlp::rer::database> chosen;
+  for (auto& d : dbs) {
+    const auto& half = a.cities == "train" ? halves.train : halves.held_out;
+    if (a.cities == "all" || std::find(half.begin(), half.end(), d.name) != half.end())
+      chosen.push_back(std::move(d));
+  }
+  // The punctuated CSV has the same rows as the plain one, with the commas people typed.
+  const std::string csv = std::filesystem::path(a.csv).parent_path().string() +
+                          "/symbolic_batch12_noperm_pun.csv";
+  auto lifted = nlp::rer::load_lifted_split(csv);
+  std::vector<data::lifted_example> sentences;
+  if (a.sentences == "eval" || a.sentences == "all") sentences = lifted.eval;
+  if (a.sentences == "train" || a.sentences == "all")
+    sentences.insert(sentences.end(), lifted.train.begin(), lifted.train.end());
+  if (sentences.empty()) {  // a split name: the CSV rows its test set names
+    const auto test = load_split(a.splits_dir, a.sentences);
+    std::set<int> rows;
+    for (const auto& r : test) rows.insert(r.csv_row);
+    for (auto* part : {&lifted.train, &lifted.eval})
+      for (const auto& e : *part)
+        if (rows.count(e.csv_row)) sentences.push_back(e);
+    std::sort(sentences.begin(), sentences.end(),
+              [](const auto& x, const auto& y) { return x.csv_row < y.csv_row; });
+  }
+  const auto cmds = nlp::rer::generate_corpus(chosen, sentences,
+                                              {.passes = a.passes, .seed = a.seed});
+  std::map<std::string, std::string> map_path;
+  for (const auto& d : chosen)
+    map_path["grounded " + d.name] =
+        std::filesystem::weakly_canonical(std::filesystem::path(dir) / (d.name + ".json")).string();
+  output out(a.out);
+  for (const auto& c : cmds) {
+    auto j = nlohmann::json::parse(data::to_json_line(c.rec));
+    j["map"] = map_path.at(c.rec.source);
+    out.os() << j.dump() << '\n';
+  }
+  out.finish(a.out);
+  std::cerr << "lang2ltl data ground: " << cmds.size() << " commands, " << sentences.size()
+            << " sentences x " << chosen.size() << " databases x " << a.passes << " passes\n";
+  return exit_ok;
+}
+
 constexpr const char* k_help =
     "Dataset tools. The lifted dataset is the Lang2LTL paper's CSV (1,156 human commands over "
     "placeholder letters a b c d h); `expand` makes every permutation of the letters (49,655 "
@@ -338,12 +400,34 @@ command add_data(CLI::App& root) {
                   "count the pattern grammar alone (no politeness, openers or sign-offs)");
   stats->footer(std::string(exit_codes_help));
 
-  c.run = [a, expand, split, synth, stats]() -> int {
+  auto* ground = c.app->add_subcommand(
+      "ground",
+      "Grounded commands for the whole-system evaluation: lifted sentences filled with "
+      "referring expressions of city landmark databases (JSONL records with gold spans, "
+      "groundings and formula, plus the \"map\" each command is meant for)");
+  ground->add_option("--csv", a->csv, "the lifted CSV (its folder holds the punctuated copy)");
+  ground->add_option("--out,-o", a->out, "output file (default: standard output)");
+  ground->add_option("--landmarks", a->landmarks_dir,
+                     "folder of landmark databases (default: ../shared/data/osm_landmarks)");
+  ground->add_option("--cities", a->cities,
+                     "held-out (default: the half the RER tagger never trained on), train or all")
+      ->check(CLI::IsMember({"held-out", "train", "all"}));
+  ground->add_option("--sentences", a->sentences,
+                     "eval (default: CSV rows the tagger never trained on), train, all, or a "
+                     "split name (the CSV rows of its test set, e.g. utt_0.2_0)");
+  ground->add_option("--splits-dir", a->splits_dir, "folder of the split files");
+  ground->add_option("--passes", a->passes, "groundings of each sentence per database (default 2)")
+      ->check(CLI::Range(1, 100));
+  ground->add_option("--seed", a->seed, "random seed (default 1)");
+  ground->footer(std::string(exit_codes_help));
+
+  c.run = [a, expand, split, synth, stats, ground]() -> int {
+    if (ground->parsed()) return run_ground(*a);
     if (expand->parsed()) return run_expand(*a);
     if (split->parsed()) return run_split(*a);
     if (synth->parsed()) return run_synth(*a);
     if (stats->parsed()) return run_stats(*a);
-    throw usage_error("data: expected a subcommand (expand, split, synth, stats)");
+    throw usage_error("data: expected a subcommand (expand, split, synth, stats, ground)");
   };
   return c;
 }

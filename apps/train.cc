@@ -16,7 +16,9 @@ namespace {
 struct train_args {
   std::string split, out, work, data, fixture_dir, style = "macro";
   bool resume = false, no_progress = false;
-  int threads = 1, epochs = 10, batch = 64, compositions = 1500, repeat = 2;
+  int threads = 1, epochs = 8, batch = 64, compositions = 1000, repeat = 2;
+  int synthetic = 10000, min_type = 120, validation = 0;
+  std::string vectors;
   unsigned long seed = 1;
 };
 
@@ -33,7 +35,8 @@ struct train_args {
 command add_train(CLI::App& root) {
   command c;
   auto args = std::make_shared<train_args>();
-  c.app = root.add_subcommand("train", "Train the learned components (needs a training build)");
+  c.app = root.add_subcommand(
+      "train", "Train the learned components (lifted: needs a training build; rer: any build)");
   c.app->require_subcommand(1);
   auto* lifted = c.app->add_subcommand(
       "lifted",
@@ -51,14 +54,24 @@ command add_train(CLI::App& root) {
   lifted->add_option("--seed", args->seed, "random seed");
   lifted->add_option("--compositions", args->compositions, "synthetic and/or compositions");
   lifted->add_option("--repeat", args->repeat, "copies of each human row per epoch");
+  lifted->add_option("--synthetic", args->synthetic,
+                     "commands from the synthetic grammar (data/synthetic.hh), held-out material excluded");
+  lifted->add_option("--min-type", args->min_type,
+                     "repeat human rows of rare pattern types up to this many examples per epoch");
+  lifted->add_option("--validation", args->validation,
+                     "distinct human training sentences held out and scored after every epoch");
+  lifted->add_option("--vectors", args->vectors,
+                     "pretrained vectors for the unknown-word map (default .cache/lexicon/vectors.bin if present)");
   lifted->add_option("--target", args->style, "program style: macro or raw")
       ->check(CLI::IsMember({"macro", "raw"}));
   lifted->add_flag("--resume", args->resume, "continue from the checkpoint in --work");
   lifted->add_flag("--no-progress", args->no_progress, "no progress bar");
+  auto rer = std::make_shared<command>(add_train_rer(*c.app));
   auto* fixture = c.app->add_subcommand(
       "tiny-fixture", "Write the parity test's tiny random model and libtorch's logits");
   fixture->add_option("dir", args->fixture_dir, "output folder (tests/data/tiny_model)")->required();
-  c.run = [args, lifted, fixture]() -> int {
+  c.run = [args, lifted, fixture, rer]() -> int {
+    if (rer->app->parsed()) return rer->run();
 #ifdef L2L_HAVE_TRAINING
     if (fixture->parsed()) {
       training::write_tiny_fixture(args->fixture_dir);
@@ -78,6 +91,10 @@ command add_train(CLI::App& root) {
     o.seed = args->seed;
     o.compositions = args->compositions;
     o.human_repeat = args->repeat;
+    o.synthetic = args->synthetic;
+    o.min_type_examples = args->min_type;
+    o.validation = args->validation;
+    o.vectors = args->vectors.empty() ? project_home() + "/.cache/lexicon/vectors.bin" : args->vectors;
     o.style = args->style == "raw" ? nlp::target_style::raw : nlp::target_style::macro;
     o.progress = !args->no_progress;
     return training::train_lifted(o, std::cerr);

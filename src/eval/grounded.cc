@@ -43,6 +43,12 @@ ltl::formula normalize(ltl::formula f, std::unordered_map<ltl::formula, ltl::for
   return out;
 }
 
+bool is_pronoun(std::string_view text) {
+  std::string w(text);
+  for (auto& ch : w) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  return w == "it" || w == "them" || w == "there";
+}
+
 nlohmann::json counts_json(const grounded_counts& c) {
   return {{"commands", c.commands},
           {"rer_correct", c.rer_correct},
@@ -54,7 +60,8 @@ nlohmann::json counts_json(const grounded_counts& c) {
           {"reg_accuracy_given_rer", c.reg_accuracy_given_rer()},
           {"system_correct", c.system_correct},
           {"system_accuracy", c.system_accuracy()},
-          {"syntax_errors", c.syntax_errors}};
+          {"syntax_errors", c.syntax_errors},
+          {"abstained", c.abstained}};
 }
 
 template <class Map>
@@ -79,6 +86,7 @@ grounded_counts& grounded_counts::operator+=(const grounded_counts& o) {
   spans_found += o.spans_found;
   system_correct += o.system_correct;
   syntax_errors += o.syntax_errors;
+  abstained += o.abstained;
   return *this;
 }
 
@@ -120,11 +128,14 @@ parsed<std::vector<system_output>> parse_system_outputs(std::string_view text) {
       continue;
     }
     system_output o;
-    if (!j.contains("ltl") || !j["ltl"].is_string()) {
-      fail("missing string field \"ltl\"");
+    if (j.contains("ltl") && j["ltl"].is_null()) {
+      o.abstained = true;  // the system said it could not ground the command
+    } else if (!j.contains("ltl") || !j["ltl"].is_string()) {
+      fail("missing field \"ltl\" (a formula, or null when the system gives none)");
       continue;
+    } else {
+      o.ltl = j["ltl"].get<std::string>();
     }
-    o.ltl = j["ltl"].get<std::string>();
     if (j.contains("command") && j["command"].is_string())
       o.command = j["command"];
     bool bad = false;
@@ -145,6 +156,7 @@ parsed<std::vector<system_output>> parse_system_outputs(std::string_view text) {
         sp.end = s["end"].get<std::size_t>();
         if (s.contains("landmark") && s["landmark"].is_string())
           sp.landmark = s["landmark"];
+        sp.pronoun = s.contains("kind") && s["kind"] == "pronoun";
         o.spans.push_back(std::move(sp));
       }
     }
@@ -177,11 +189,15 @@ grounded_result evaluate_grounded(std::span<const data::record> gold,
     const auto& o = outputs[i];
     grounded_counts c;
     c.commands = 1;
+    // RER compares referring expressions: pronouns (gold "it" spans, spans the system marks
+    // as pronouns) are left out of the span sets, but still count for REG.
     std::set<std::pair<std::size_t, std::size_t>> gs, ps;
-    for (const auto& sp : g.spans) gs.insert({sp.begin, sp.end});
+    for (const auto& sp : g.spans)
+      if (!is_pronoun(std::string_view(g.text).substr(sp.begin, sp.end - sp.begin)))
+        gs.insert({sp.begin, sp.end});
     std::map<std::pair<std::size_t, std::size_t>, std::string> found;
     for (const auto& sp : o.spans) {
-      ps.insert({sp.begin, sp.end});
+      if (!sp.pronoun) ps.insert({sp.begin, sp.end});
       found.emplace(std::pair{sp.begin, sp.end}, sp.landmark);
     }
     c.rer_correct = gs == ps ? 1 : 0;
@@ -199,8 +215,11 @@ grounded_result evaluate_grounded(std::span<const data::record> gold,
     if (!gf)
       report_input_error("gold formula of command " + std::to_string(i + 1)
                          + " does not parse: " + g.ltl);
-    auto pf = s.read(o.ltl);
-    if (!pf) {
+    std::optional<ltl::formula> pf;
+    if (!o.abstained) pf = s.read(o.ltl);
+    if (o.abstained) {
+      c.abstained = 1;
+    } else if (!pf) {
       c.syntax_errors = 1;
     } else {
       const auto a = normalize(*pf, memo);
@@ -219,10 +238,11 @@ void print_markdown(std::ostream& os, const grounded_result& r) {
   const auto& t = r.total;
   os << "# Grounded evaluation\n\n";
   os << "| commands | RER accuracy | REG accuracy (all gold spans) | REG accuracy (spans found) "
-        "| whole-system accuracy | syntax errors |\n|---:|---:|---:|---:|---:|---:|\n";
+        "| whole-system accuracy | syntax errors | no formula given |\n"
+        "|---:|---:|---:|---:|---:|---:|---:|\n";
   os << "| " << t.commands << " | " << pct(t.rer_accuracy()) << " | " << pct(t.reg_accuracy())
      << " | " << pct(t.reg_accuracy_given_rer()) << " | " << pct(t.system_accuracy()) << " | "
-     << t.syntax_errors << " |\n\n";
+     << t.syntax_errors << " | " << t.abstained << " |\n\n";
   os << "## By number of referring expressions\n\n";
   table(os, "spans", r.by_num_spans);
   os << "## By pattern\n\n";

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "lang2ltl/core/error.hh"
+#include "lang2ltl/data/synthetic.hh"
 #include "lang2ltl/maps/parse.hh"
 
 namespace lang2ltl::nlp::rer {
@@ -102,6 +103,42 @@ lifted_split load_lifted_split(const std::string& csv_path, int holdout_mod) {
   lifted_split s;
   for (auto& r : rows.value) (is_eval_row(r.csv_row, holdout_mod) ? s.eval : s.train).push_back(std::move(r));
   return s;
+}
+
+tagger train_city_tagger(const std::string& landmarks_dir, const std::string& indoor_dir,
+                         const std::string& lifted_csv, const embeddings& vectors,
+                         const lexicon& lex, const city_tagger_recipe& recipe,
+                         city_tagger_report* report) {
+  auto dbs = load_databases(landmarks_dir);
+  std::vector<std::string> names;
+  for (const auto& d : dbs) names.push_back(d.name);
+  const auto halves = split_databases(names);
+  std::vector<database> train_dbs;
+  for (auto& d : dbs)
+    if (std::find(halves.train.begin(), halves.train.end(), d.name) != halves.train.end())
+      train_dbs.push_back(std::move(d));
+  if (!indoor_dir.empty())
+    for (auto& d : load_databases(indoor_dir)) train_dbs.push_back(std::move(d));
+  const auto lifted = load_lifted_split(lifted_csv);
+  auto cmds = generate_corpus(train_dbs, lifted.train, {.passes = recipe.passes, .seed = recipe.seed});
+  data::synthesizer synth({.composition_rate = recipe.composition_rate, .punctuation = true});
+  const auto synthetic = synth.generate(recipe.synthetic, recipe.seed + 6);
+  auto more = generate_corpus(train_dbs, synthetic, {.passes = 1, .seed = recipe.seed + 1});
+  cmds.insert(cmds.end(), more.begin(), more.end());
+  std::vector<example> examples;
+  examples.reserve(cmds.size());
+  for (const auto& c : cmds) examples.push_back(to_example(c));
+  train_options options = recipe.training;
+  options.classes = make_word_classes(vectors, lex);
+  train_report tr;
+  tagger t = train(examples, options, &tr);
+  if (report) {
+    report->databases.clear();
+    for (const auto& d : train_dbs) report->databases.push_back(d.name);
+    report->commands = cmds.size();
+    report->training = tr;
+  }
+  return t;
 }
 
 word_class_table make_word_classes(const embeddings& vectors, const lexicon& lex,

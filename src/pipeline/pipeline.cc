@@ -137,7 +137,19 @@ translation pipeline::translate(std::string_view command, const prepared_map* ma
 
   // 1. Referring expressions, checked against the map's vocabulary.
   std::vector<nlp::rer::span> spans = parts_->tagger.find(command);
-  if (map && options_.use_map_check) nlp::reg::cross_check(command, spans, map->grounder(), options_.check);
+  if (map && options_.use_map_check) {
+    const std::vector<nlp::rer::span> tagged = spans;
+    nlp::reg::cross_check(command, spans, map->grounder(), options_.check);
+    for (const auto& s : tagged) {  // say which expressions the check removed
+      const bool kept = std::any_of(spans.begin(), spans.end(), [&](const nlp::rer::span& k) {
+        return k.begin < s.end && s.begin < k.end;
+      });
+      if (!kept && s.kind == nlp::rer::span_kind::expression) {
+        t.warnings.push_back("left out \"" + s.text +
+                             "\": nothing of the map matches it, so it is not read as a place");
+      }
+    }
+  }
   std::sort(spans.begin(), spans.end(),
             [](const auto& x, const auto& y) { return x.begin < y.begin; });
 

@@ -188,41 +188,26 @@ TEST(RerShipped, CountsConnectivesListsAndAttributes) {
   EXPECT_EQ(p[1].antecedent, 0);
 }
 
-// Retrains the shipped tagger (run: test_nlp --gtest_also_run_disabled_tests
-// --gtest_filter='*TrainShipped*'); writes models/rer/tagger.bin.
+// Retrains the shipped tagger with the recipe `lang2ltl train rer` uses (run: test_nlp
+// --gtest_also_run_disabled_tests --gtest_filter='*TrainShipped*'); writes models/rer/tagger.bin.
 TEST(RerShipped, DISABLED_TrainShipped) {
-  auto dbs = load_databases(std::string(L2L_SHARED_DIR) + "/data/osm_landmarks");
-  std::vector<std::string> names;
-  for (const auto& d : dbs) names.push_back(d.name);
-  auto split = split_databases(names);
-  std::vector<database> train_dbs;
-  for (auto& d : dbs)
-    if (std::find(split.train.begin(), split.train.end(), d.name) != split.train.end())
-      train_dbs.push_back(std::move(d));
-  for (auto& d : load_databases(std::string(L2L_SHARED_DIR) + "/data/maps")) train_dbs.push_back(std::move(d));
-  auto lifted = load_lifted_split(std::string(L2L_SHARED_DIR) +
-                                  "/data/lang2ltl_lifted/symbolic_batch12_noperm_pun.csv");
-  auto cmds = generate_corpus(train_dbs, lifted.train, {.passes = 3, .seed = 1});
-  data::synthesizer synth({.composition_rate = 0.3, .punctuation = true});
-  auto synthetic = synth.generate(3000, 7);
-  auto more = generate_corpus(train_dbs, synthetic, {.passes = 1, .seed = 2});
-  cmds.insert(cmds.end(), more.begin(), more.end());
-  std::vector<example> ex;
-  for (const auto& c : cmds) ex.push_back(to_example(c));
   const std::string res = std::string(L2L_SOURCE_DIR) + "/.cache/lexicon/";
   lexicon lex;
   embeddings vec;
   if (std::filesystem::exists(res + "lexicon.txt")) lex = load_lexicon(res + "lexicon.txt");
   if (std::filesystem::exists(res + "vectors.bin")) vec = load_embeddings(res + "vectors.bin");
-  train_options opts{.epochs = 10, .hash_bits = 20, .on_epoch = [](int e, double err) {
-                       std::fprintf(stderr, "epoch %d token error %.5f\n", e, err);
-                     }};
-  opts.classes = make_word_classes(vec, lex);
-  std::fprintf(stderr, "word classes %zu\n", opts.classes.size());
-  train_report rep;
-  tagger t = train(ex, opts, &rep);
-  std::fprintf(stderr, "examples %zu tokens %zu misaligned %zu weights %zu\n", rep.num_examples,
-               rep.num_tokens, rep.num_misaligned, t.num_weights());
+  city_tagger_recipe recipe;
+  recipe.training.on_epoch = [](int e, double err) {
+    std::fprintf(stderr, "epoch %d token error %.5f\n", e, err);
+  };
+  city_tagger_report rep;
+  tagger t = train_city_tagger(std::string(L2L_SHARED_DIR) + "/data/osm_landmarks",
+                               std::string(L2L_SHARED_DIR) + "/data/maps",
+                               std::string(L2L_SHARED_DIR) +
+                                   "/data/lang2ltl_lifted/symbolic_batch12_noperm_pun.csv",
+                               vec, lex, recipe, &rep);
+  std::fprintf(stderr, "commands %zu tokens %zu misaligned %zu weights %zu\n", rep.commands,
+               rep.training.num_tokens, rep.training.num_misaligned, t.num_weights());
   std::filesystem::create_directories(std::filesystem::path(shipped_weights()).parent_path());
   save_tagger(t, shipped_weights());
   auto held = held_out_commands(2, 4242);

@@ -2,9 +2,9 @@
 #pragma once
 /// \file
 /// Grounded evaluation (eval stage) on any JSONL set of the project's records: RER accuracy
-/// (the set of predicted spans equals the gold set), REG accuracy (each gold span grounded to
-/// its gold landmark key) and whole-system accuracy (the grounded formula is equivalent to the
-/// gold one). Entry point: `evaluate_grounded`; definitions in docs/evaluation.md.
+/// (the set of predicted expression spans equals the gold set; pronouns left out of both), REG
+/// accuracy (each gold span grounded to its gold landmark key) and whole-system accuracy (the
+/// grounded formula is equivalent to the gold one; no formula counts as wrong). Entry point: `evaluate_grounded`; definitions in docs/evaluation.md.
 
 #include <cstddef>
 #include <iosfwd>
@@ -25,6 +25,7 @@ struct output_span {
   std::size_t begin = 0;  ///< byte offsets in the command, [begin, end)
   std::size_t end = 0;
   std::string landmark;  ///< the landmark key it was grounded to (empty: none)
+  bool pronoun = false;  ///< "kind": "pronoun" — not a referring expression of its own
 };
 
 /// One command's system output: the fields of `lang2ltl translate --json` the scorer reads
@@ -32,6 +33,7 @@ struct output_span {
 struct system_output {
   std::string command;
   std::string ltl;  ///< grounded formula (LBT or infix)
+  bool abstained = false;  ///< "ltl": null — the system declined (a place it could not ground)
   std::vector<output_span> spans;
 };
 
@@ -47,6 +49,7 @@ struct grounded_counts {
   std::size_t spans_found = 0;     ///< gold spans the system found exactly
   std::size_t system_correct = 0;  ///< commands whose grounded formula is equivalent to gold
   std::size_t syntax_errors = 0;   ///< outputs whose formula did not parse
+  std::size_t abstained = 0;       ///< outputs with no formula ("ltl": null); counted wrong
 
   grounded_counts& operator+=(const grounded_counts& o);
   double rer_accuracy() const noexcept;

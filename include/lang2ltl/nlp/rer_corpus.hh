@@ -73,6 +73,32 @@ struct lifted_split {
 };
 lifted_split load_lifted_split(const std::string& csv_path, int holdout_mod = 5);
 
+/// The shipped tagger's recipe: what `train_city_tagger` trains on.
+struct city_tagger_recipe {
+  int passes = 3;                 ///< groundings of each training sentence per database
+  std::size_t synthetic = 3000;   ///< synthetic lifted commands (data::synthesizer), grounded once
+  double composition_rate = 0.3;  ///< share of those that are compositions
+  std::uint64_t seed = 1;
+  train_options training{.epochs = 10, .hash_bits = 20};
+};
+
+/// What `train_city_tagger` trained on.
+struct city_tagger_report {
+  std::vector<std::string> databases;  ///< the training databases (cities and indoor maps)
+  std::size_t commands = 0;
+  train_report training;
+};
+
+/// Trains the shipped tagger: the training half of the city databases in `landmarks_dir`
+/// (split_databases) and every indoor map in `indoor_dir` (may be empty), grounded with the
+/// training rows of `lifted_csv` (is_eval_row false) and synthetic commands; word classes from
+/// `vectors` and `lex` (either may be empty). Deterministic for a recipe.
+/// 	hrows lang2ltl::error (io / input) when a database or the CSV cannot be read.
+tagger train_city_tagger(const std::string& landmarks_dir, const std::string& indoor_dir,
+                         const std::string& lifted_csv, const embeddings& vectors,
+                         const lexicon& lex, const city_tagger_recipe& recipe = {},
+                         city_tagger_report* report = nullptr);
+
 /// Word classes for the tagger: k-means clusters of the `max_words` most frequent vectors and
 /// the WordNet parts of speech of those words (either resource may be empty).
 word_class_table make_word_classes(const embeddings& vectors, const lexicon& lex,

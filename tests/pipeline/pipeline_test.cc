@@ -1,0 +1,170 @@
+// SPDX-License-Identifier: MIT
+// The pipeline with the shipped models: lifting (letters by first mention, articles, pronouns,
+// the same landmark named twice), grounding outcomes (grounded, ambiguous, unknown), the
+// grounded formula, bad input, and batches in order.
+#include "lang2ltl/pipeline/pipeline.hh"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "lang2ltl/core/error.hh"
+#include "lang2ltl/ltl/parse.hh"
+#include "lang2ltl/ltl/print.hh"
+#include "lang2ltl/maps/parse.hh"
+#include "lang2ltl/pipeline/json.hh"
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace pl = lang2ltl::pipeline;
+using lang2ltl::error;
+
+std::shared_ptr<const pl::components> shipped() {
+  static auto parts = std::make_shared<const pl::components>(
+      pl::load_components(pl::default_component_paths(L2L_SOURCE_DIR)));
+  return parts;
+}
+
+const pl::prepared_map& house() {
+  static const pl::prepared_map m = [] {
+    std::ifstream in(std::string(L2L_SHARED_DIR) + "/data/maps/indoor_house.json");
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    auto parsed = lang2ltl::maps::parse_semantic_map(text);
+    EXPECT_TRUE(parsed.ok()) << parsed.message();
+    return pl::prepared_map(std::move(parsed.value), shipped()->grounding);
+  }();
+  return m;
+}
+
+std::vector<std::string> placeholders(const pl::translation& t) {
+  std::vector<std::string> out;
+  for (const auto& p : t.places) out.push_back(p.placeholder);
+  return out;
+}
+
+TEST(Pipeline, WithoutAMapPlacesAreNamedAfterTheirText) {
+  pl::pipeline p(shipped());
+  auto t = p.translate("go to the bank then the post office");
+  ASSERT_EQ(t.places.size(), 2u);
+  EXPECT_EQ(t.lifted_command, "go to a then b");
+  EXPECT_EQ(t.places[0].landmark, "bank");
+  EXPECT_EQ(t.places[0].proposition, "bank");
+  EXPECT_EQ(t.places[1].proposition, "post_office");
+  ASSERT_TRUE(t.grounded());
+  // The grounded formula is the lifted one with a -> bank, b -> post_office.
+  auto lifted = lang2ltl::ltl::parse_lbt(t.lifted.ltl);
+  ASSERT_TRUE(lifted.ok());
+  std::string expect = t.lifted.ltl;
+  std::string got = lang2ltl::ltl::to_lbt(*t.formula);
+  for (auto& [letter, prop] : std::vector<std::pair<char, std::string>>{{'a', "bank"}, {'b', "post_office"}}) {
+    for (std::size_t i = 0; i < expect.size(); ++i) {
+      const bool alone = (i == 0 || expect[i - 1] == ' ') && (i + 1 == expect.size() || expect[i + 1] == ' ');
+      if (expect[i] == letter && alone) {
+        expect.replace(i, 1, prop);
+        i += prop.size();
+      }
+    }
+  }
+  EXPECT_EQ(got, lang2ltl::ltl::to_lbt(lang2ltl::ltl::parse_lbt(expect).value));
+  EXPECT_EQ(t.propositions.at("post_office"), "post office");
+  EXPECT_FALSE(t.explanation.empty());
+}
+
+TEST(Pipeline, TheArticleABeforeAPlaceIsNotALetter) {
+  pl::pipeline p(shipped());
+  auto t = p.translate("find a sofa, then go to the bookshelf", &house());
+  ASSERT_EQ(t.places.size(), 2u) << t.lifted_command;
+  EXPECT_EQ(t.places[0].landmark, "couch");
+  EXPECT_EQ(t.places[1].landmark, "bookshelf");
+  EXPECT_EQ(t.lifted_command, "find a, then go to b");
+}
+
+TEST(Pipeline, OneLandmarkNamedTwiceGetsOneLetter) {
+  pl::pipeline p(shipped());
+  auto t = p.translate("go to the couch, then the bookshelf, then the sofa", &house());
+  ASSERT_EQ(t.places.size(), 3u);
+  EXPECT_EQ(placeholders(t), (std::vector<std::string>{"a", "b", "a"}));
+  EXPECT_EQ(t.lifted_command, "go to a, then b, then a");
+}
+
+TEST(Pipeline, PronounsTakeTheirAntecedentsLetter) {
+  pl::pipeline p(shipped());
+  auto t = p.translate("go to the kitchen counter and then leave it", &house());
+  ASSERT_EQ(t.places.size(), 2u);
+  EXPECT_EQ(t.places[1].span.kind, lang2ltl::nlp::rer::span_kind::pronoun);
+  EXPECT_EQ(t.places[1].landmark, "kitchen counter");
+  EXPECT_EQ(t.lifted_command, "go to a and then leave a");
+}
+
+TEST(Pipeline, TwoEquallyGoodLandmarksAreAmbiguousAndGiveNoFormula) {
+  pl::pipeline p(shipped());
+  auto t = p.translate("go to the desk", &house());
+  ASSERT_EQ(t.places.size(), 1u);
+  EXPECT_EQ(t.places[0].status, pl::place_status::ambiguous);
+  EXPECT_EQ(t.places[0].candidates.size(), 2u);
+  EXPECT_FALSE(t.grounded());
+  EXPECT_TRUE(t.explanation.empty());
+  EXPECT_FALSE(t.warnings.empty());
+  auto j = nlohmann::json::parse(pl::translation_json(t));
+  EXPECT_TRUE(j["ltl"].is_null());
+  EXPECT_EQ(j["grounding"], "ambiguous");
+}
+
+TEST(Pipeline, APlaceTheMapLacksIsNotGuessed) {
+  pl::pipeline p(shipped());
+  auto t = p.translate("go to the swimming pool", &house());
+  EXPECT_FALSE(t.grounded());
+  EXPECT_FALSE(t.warnings.empty());
+}
+
+TEST(Pipeline, AttributesGround) {
+  pl::pipeline p(shipped());
+  auto t = p.translate("visit the white metal desk", &house());
+  ASSERT_EQ(t.places.size(), 1u);
+  EXPECT_EQ(t.places[0].landmark, "desk B");
+  ASSERT_TRUE(t.grounded());
+  EXPECT_EQ(lang2ltl::ltl::to_lbt(*t.formula), "F desk_b");
+  ASSERT_TRUE(t.places[0].runner_up.has_value());
+  EXPECT_GT(t.places[0].margin, 0);
+}
+
+TEST(Pipeline, BadCommandsAreInputErrors) {
+  pl::pipeline p(shipped());
+  auto kind_of = [&](const std::string& command) {
+    try {
+      p.translate(command, &house());
+    } catch (const error& e) {
+      return e.which();
+    }
+    return error::kind::internal;
+  };
+  EXPECT_EQ(kind_of(""), error::kind::input);
+  EXPECT_EQ(kind_of("   \t "), error::kind::input);
+  EXPECT_EQ(kind_of("go to the caf\xc3"), error::kind::input);
+  EXPECT_EQ(kind_of(std::string(5000, 'x')), error::kind::input);
+}
+
+TEST(Pipeline, BatchesKeepTheOrderAndFlagBadLines) {
+  pl::pipeline p(shipped());
+  std::vector<pl::pipeline::request> reqs{{"go to the couch", &house()},
+                                         {"", &house()},
+                                         {"go to the bookshelf then the table", &house()},
+                                         {"go to the bank", nullptr}};
+  std::vector<bool> failed;
+  auto out = p.translate_batch(reqs, 2, &failed);
+  ASSERT_EQ(out.size(), 4u);
+  EXPECT_EQ(failed, (std::vector<bool>{false, true, false, false}));
+  for (std::size_t i : {0u, 2u, 3u}) {
+    auto one = p.translate(reqs[i].command, reqs[i].map);
+    EXPECT_EQ(pl::translation_json(out[i]), pl::translation_json(one)) << i;
+  }
+  EXPECT_FALSE(out[1].warnings.empty());
+}
+
+}  // namespace
