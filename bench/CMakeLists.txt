@@ -8,7 +8,8 @@ foreach(stage ltl automata planning model nlp pipeline)
   file(GLOB _bsrcs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${stage}/*_bench.cc")
   if(_bsrcs)
     add_executable(bench_${stage} ${_bsrcs})
-    target_link_libraries(bench_${stage} PRIVATE l2l_${stage} benchmark::benchmark benchmark::benchmark_main)
+    target_link_libraries(bench_${stage} PRIVATE l2l_${stage} benchmark::benchmark benchmark::benchmark_main
+                          nlohmann_json::nlohmann_json)
     target_compile_definitions(bench_${stage} PRIVATE L2L_SHARED_DIR="${L2L_SHARED_DIR}"
                                L2L_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   endif()
