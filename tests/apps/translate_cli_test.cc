@@ -1,0 +1,131 @@
+// SPDX-License-Identifier: MIT
+// `lang2ltl translate` end to end: the DESIGN §4 JSON fields of the grounded path, the text
+// output, batches (order, per-line maps, bad lines that lose nothing), exit codes and errors.
+#include "apps/cli_runner.hh"
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+lang2ltl::test::cli_result run_cli(const std::string& args, bool with_stderr = true) {
+  return lang2ltl::test::run_lang2ltl("translate " + args +
+                                      (with_stderr ? " 2>&1" : " 2>/dev/null"));
+}
+
+std::string house() { return std::string(L2L_SHARED_DIR) + "/data/maps/indoor_house.json"; }
+
+std::string temp_file(const std::string& name, const std::string& text) {
+  auto p = std::filesystem::temp_directory_path() / ("l2l_translate_cli_" + name);
+  std::ofstream(p, std::ios::binary) << text;
+  return p.string();
+}
+
+std::vector<nlohmann::json> json_lines(const std::string& text) {
+  std::vector<nlohmann::json> out;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);) out.push_back(nlohmann::json::parse(l));
+  return out;
+}
+
+TEST(TranslateCli, GroundedJsonHasTheContractFields) {
+  auto r = run_cli("--map " + house() + " --json 'go to the white metal desk'", false);
+  ASSERT_EQ(r.status, 0) << r.out;
+  auto j = nlohmann::json::parse(r.out);
+  for (const char* field : {"command", "ltl", "infix", "propositions", "spans", "lifted",
+                            "patterns", "explanation", "warnings"})
+    EXPECT_TRUE(j.contains(field)) << field;
+  EXPECT_EQ(j["ltl"], "F desk_b");
+  EXPECT_EQ(j["propositions"]["desk_b"], "desk B");
+  ASSERT_EQ(j["spans"].size(), 1u);
+  const auto& s = j["spans"][0];
+  EXPECT_EQ(s["text"], "the white metal desk");
+  EXPECT_EQ(s["start"], 6);
+  EXPECT_EQ(s["end"], 26);
+  EXPECT_EQ(s["landmark"], "desk B");
+  EXPECT_EQ(s["proposition"], "desk_b");
+  EXPECT_GT(s["score"].get<double>(), s["runner_up"]["score"].get<double>());
+  EXPECT_EQ(j["lifted"]["command"], "go to a");
+  EXPECT_EQ(j["lifted"]["ltl"], "F a");
+  EXPECT_EQ(j["patterns"], nlohmann::json::array({"visit(desk_b)"}));
+}
+
+TEST(TranslateCli, TextOutputShowsFormulaPlacesAndReadBack) {
+  auto r = run_cli("--map " + house() + " 'go to the couch'", false);
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("F couch"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("-> couch"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("read-back:"), std::string::npos) << r.out;
+}
+
+TEST(TranslateCli, AnUngroundablePlaceExitsOneWithNoFormula) {
+  auto r = run_cli("--map " + house() + " --json 'go to the desk'", false);
+  EXPECT_EQ(r.status, 1) << r.out;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["ltl"].is_null());
+  EXPECT_EQ(j["spans"][0]["status"], "ambiguous");
+  EXPECT_FALSE(j["warnings"].empty());
+}
+
+TEST(TranslateCli, WithoutAMapPlacesBecomePropositions) {
+  auto r = run_cli("--json 'go to the bank'", false);
+  ASSERT_EQ(r.status, 0) << r.out;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["ltl"], "F bank");
+}
+
+TEST(TranslateCli, BatchKeepsOrderResolvesMapsAndReportsBadLines) {
+  const auto dir = std::filesystem::temp_directory_path() / "l2l_translate_cli_batch";
+  std::filesystem::create_directories(dir);
+  std::filesystem::copy_file(house(), dir / "house.json",
+                             std::filesystem::copy_options::overwrite_existing);
+  std::ofstream(dir / "cmds.jsonl")
+      << R"({"command": "go to the couch", "map": "house.json"})" << "\n"
+      << "this is not json\n"
+      << "\n"
+      << R"({"command": "visit the bookshelf", "map": "house.json"})" << "\n"
+      << R"({"map": "house.json"})" << "\n"
+      << R"({"command": "go to the bank"})" << "\n"
+      << R"({"command": "go to the couch", "map": "missing.json"})" << "\n";
+  auto r = run_cli("--batch " + (dir / "cmds.jsonl").string(), false);
+  EXPECT_EQ(r.status, 2) << r.out;  // some lines were bad ...
+  auto lines = json_lines(r.out);    // ... but every other line was answered, in order
+  ASSERT_EQ(lines.size(), 6u) << r.out;
+  EXPECT_EQ(lines[0]["ltl"], "F couch");
+  EXPECT_TRUE(lines[1].contains("error"));
+  EXPECT_NE(lines[1]["error"].get<std::string>().find(":2:"), std::string::npos) << lines[1];
+  EXPECT_EQ(lines[2]["ltl"], "F bookshelf");
+  EXPECT_TRUE(lines[3].contains("error"));
+  EXPECT_EQ(lines[4]["ltl"], "F bank");
+  EXPECT_TRUE(lines[5].contains("error"));
+  EXPECT_NE(lines[5]["error"].get<std::string>().find("missing.json"), std::string::npos);
+}
+
+TEST(TranslateCli, BadInputExitsTwoWithAMessage) {
+  auto empty = run_cli("--map " + house() + " ''");
+  EXPECT_EQ(empty.status, 2);
+  auto no_map = run_cli("--map /nonexistent/map.json 'go to the couch'");
+  EXPECT_EQ(no_map.status, 2);
+  EXPECT_NE(no_map.out.find("/nonexistent/map.json"), std::string::npos) << no_map.out;
+  const auto bad_map = temp_file("bad.json", "{\"graph\": 3}");
+  auto bad = run_cli("--map " + bad_map + " 'go to the couch'");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.out.find(bad_map), std::string::npos) << bad.out;
+  EXPECT_EQ(run_cli("--model /nonexistent.l2lw 'go to the couch'").status, 2);
+  auto utf8 = run_cli("--map " + house() + " \"$(printf 'go to the caf\\303')\"");
+  EXPECT_EQ(utf8.status, 2);
+}
+
+TEST(TranslateCli, LiftedBatchKeepsBlankLines) {
+  const auto f = temp_file("lifted.txt", "go to a\n\nvisit b\n");
+  auto r = run_cli("--lifted --batch " + f, false);
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(r.out, "F a\n\nF b\n");
+}
+
+}  // namespace
