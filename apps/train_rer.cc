@@ -38,7 +38,7 @@ int run_train_rer(const rer_args& a) {
   recipe.seed = a.seed;
   recipe.training.epochs = a.epochs;
   recipe.training.on_epoch = [&](int e, double err) {
-    std::cerr << "\rtrain rer: epoch " << e + 1 << "/" << a.epochs << "  token error "
+    std::cerr << "\rtrain rer: epoch " << e << "/" << a.epochs << "  token error "
               << err << std::flush;
   };
   const auto t0 = std::chrono::steady_clock::now();
