@@ -265,18 +265,26 @@ std::vector<int> tagger::decode(std::span<const float> em, std::size_t n,
     if (t > 0) l = back[t][l];
   }
   if (margins) {
-    // Max-marginal gap per token: best path score minus the best path with a different label.
-    // Approximated by the emission+transition gap at the chosen path (cheap and monotone).
+    // Max-marginal gap per token: the best path's score minus the best score of a path that
+    // gives token t another label (forward Viterbi scores `delta` plus backward ones `beta`).
+    std::vector<std::array<float, k_labels>> beta(n);
+    beta[n - 1].fill(0.f);
+    for (std::size_t t = n - 1; t-- > 0;)
+      for (int l = 0; l < k_labels; ++l) {
+        float best = neg;
+        for (int q = 0; q < k_labels; ++q) {
+          if (q == k_i && l == k_o) continue;
+          best = std::max(best, trans_[l][q] + em[(t + 1) * k_labels + q] + beta[t + 1][q]);
+        }
+        beta[t][l] = best;
+      }
     margins->assign(n, 0.f);
     for (std::size_t t = 0; t < n; ++t) {
-      float chosen = em[t * k_labels + y[t]] + trans_[t ? y[t - 1] : 3][y[t]];
+      const float chosen = delta[t][y[t]] + beta[t][y[t]];
       float other = neg;
-      for (int k = 0; k < k_labels; ++k) {
-        if (k == y[t]) continue;
-        if (k == k_i && (t == 0 || y[t - 1] == k_o)) continue;
-        other = std::max(other, em[t * k_labels + k] + trans_[t ? y[t - 1] : 3][k]);
-      }
-      (*margins)[t] = chosen - other;
+      for (int k = 0; k < k_labels; ++k)
+        if (k != y[t]) other = std::max(other, delta[t][k] + beta[t][k]);
+      (*margins)[t] = other == neg ? std::numeric_limits<float>::infinity() : chosen - other;
     }
   }
   return y;
