@@ -37,6 +37,25 @@ constexpr std::string_view k_osm_markers[] = {"amenity", "shop", "tourism", "lei
                                               "building", "railway", "public_transport", "place",
                                               "historic", "office", "addr:street", "source"};
 
+/// The least anchor (best single-word match, see grounder::anchor) of a grounded expression.
+/// Naming matches reach 0.6 and more (synonyms 0.9, a hypernym 0.7, "bookcase" ~ "bookshelf"
+/// by their shared first part 0.6); related words that name other things stay below
+/// ("refrigerator" ~ "kitchen" by vectors 0.53, dropped anyway between WordNet-unrelated words).
+constexpr double k_min_anchor = 0.55;
+
+// Words of the task itself, not of places, that the tagger may take for an expression: nouns of
+// time, order and counting, and their usual modifiers ("the very next time step", "any order").
+constexpr std::string_view k_task_words[] = {
+    "way", "order", "sequence", "time", "times", "moment", "instant", "future", "end", "rest",
+    "beginning", "step", "turn", "cost", "costs", "task", "mission", "location", "locations",
+    "landmark", "landmarks", "places", "point", "points", "predecessor", "successor", "minimum",
+    "maximum", "chance", "visit", "visits", "path", "route", "trip", "journey", "number", "ones",
+    "other", "others", "occasion", "occasions", "round", "rounds", "loop", "cycle", "list",
+    "next", "previous", "following", "same", "very", "first", "second", "third", "fourth",
+    "fifth", "last", "final", "specific", "exact", "strict", "required", "entire", "whole",
+    "single", "all", "every", "each", "both", "either", "no", "more", "fewer", "less", "few",
+    "many", "two", "three", "four", "five", "infinite", "finite", "arbitrary", "remaining"};
+
 template <std::size_t N>
 bool in(const std::string_view (&list)[N], std::string_view w) {
   return std::find(std::begin(list), std::end(list), w) != std::end(list);
@@ -62,6 +81,12 @@ std::vector<std::string> words_of(std::string_view text) {
   }
   if (!cur.empty()) out.push_back(std::move(cur));
   return out;
+}
+
+std::string lower_copy(std::string_view text) {
+  std::string s(text);
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
 }
 
 std::string normalized(std::string_view text) {
@@ -109,12 +134,29 @@ struct word_info {
   std::vector<float> v;  ///< the unit vector as floats (empty when none)
   std::vector<std::uint32_t> grams;
   std::uint8_t kind = plain;
+  /// Under a negation in the expression ("the hallway without paintings", "with no door"):
+  /// evidence against the landmarks it matches, none for them.
+  bool negated = false;
 };
 
 std::string canonical_colour(std::string_view w) {
   if (w == "gray") return "grey";
   if (w == "golden") return "gold";
   return std::string(w);
+}
+
+// Words that tie a description to its head ("the chair that is not blue", "the table in the
+// atrium", "the office with the wooden door").
+constexpr std::string_view k_joint_words[] = {
+    "in", "at", "on", "with", "without", "near", "by", "inside", "next", "to", "beside", "that",
+    "which", "is", "are", "not", "no", "has", "have", "made", "of", "decorated", "located",
+    "painted"};
+
+/// True when every word of `text` is a stop word or a word of the task (k_task_words).
+bool is_task_phrase(std::string_view text) {
+  for (const auto& w : words_of(text))
+    if (w != "a" && !in(k_stop, w) && !in(k_task_words, w)) return false;
+  return true;
 }
 
 }  // namespace
@@ -229,15 +271,50 @@ struct grounder::index {
     return best;
   }
 
+  /// True when WordNet knows both words and relates them in no way (no shared sense, no
+  /// derivation, no direct hypernym): then their vector similarity is topical relatedness
+  /// ("stairs" ~ "door", "cafeteria" ~ "classroom"), not evidence that they name the same thing.
+  bool lexically_unrelated(const word_info& a, const word_info& b) const {
+    if (a.lemmas.empty() || b.lemmas.empty() || a.text == b.text || meet(a.forms, b.forms))
+      return false;
+    return !meet(a.senses, b.senses) && !meet(a.derived, b.lemmas) && !meet(b.derived, a.lemmas) &&
+           !meet(a.senses, b.hypers) && !meet(b.senses, a.hypers);
+  }
+
+  /// `sim` without the vector evidence between lexically unrelated words: how well `a` can
+  /// name something `b` describes (the anchor test of `ground`).
+  double anchor_sim(const word_info& a, const word_info& b) const {
+    if (!lexically_unrelated(a, b)) return sim(a, b);
+    word_info a2 = a;
+    a2.v.clear();
+    return sim(a2, b);
+  }
+
+  /// The best match of one word of `expression` with one word of landmark `l` (its name, type,
+  /// attributes; compound parts as in `rank`), by `anchor_sim`.
+  double anchor(std::string_view expression, std::uint32_t l) const;
+
   /// A span's content words (with compound parts when a word is unknown).
   std::vector<word_info> content(std::string_view text) const {
     auto ws = words_of(text);
     std::vector<word_info> out;
+    bool negated = false;
     for (std::size_t k = 0; k < ws.size(); ++k) {
       const std::string& w = ws[k];
+      // "without X", "with no X", "not X" negate the words up to the next clause.
+      const std::string_view before = k > 0 ? std::string_view(ws[k - 1]) : std::string_view();
+      if (w == "without" || w == "not" ||
+          (w == "no" && (before == "with" || before == "has" || before == "have"))) {
+        negated = true;
+        continue;
+      }
+      if (w == "with" || w == "and" || w == "but" || w == "that" || w == "which" || w == "in" ||
+          w == "on" || w == "at" || w == "near" || w == "by")
+        negated = false;
       if (w == "a" && k + 1 < ws.size()) continue;  // article, not a designator ("desk A")
       if (in(k_stop, w)) continue;
       out.push_back(make_info(w));
+      out.back().negated = negated;
       const word_info& x = out.back();
       if (x.lemmas.empty() && x.vec < 0 && res.lex && w.size() >= 6) {
         // Unknown compound: split into two known words ("bookrack" -> book + rack).
@@ -245,7 +322,9 @@ struct grounder::index {
           std::string l = w.substr(0, cut), r = w.substr(cut);
           if (res.lex->is_lemma(l) && res.lex->is_lemma(r)) {
             out.push_back(make_info(l));
+            out.back().negated = negated;
             out.push_back(make_info(r));
+            out.back().negated = negated;
             break;
           }
         }
@@ -254,6 +333,18 @@ struct grounder::index {
     return out;
   }
 };
+
+double grounder::index::anchor(std::string_view expression, std::uint32_t l) const {
+  double best = 0;
+  for (const auto& x : content(expression)) {
+    if (x.negated) continue;  // "without paintings" names nothing
+    for (const auto& lw : entries.at(l).words) {
+      const double s = anchor_sim(x, vocab[lw.vocab]);
+      best = std::max(best, lw.field == 3 ? (s >= 0.85 ? 0.7 * s : 0.0) : s);
+    }
+  }
+  return best;
+}
 
 grounder::grounder(const maps::semantic_map& map, resources res, grounder_options options)
     : index_(std::make_unique<index>()) {
@@ -401,6 +492,7 @@ std::vector<candidate> grounder::rank(std::string_view expression) const {
     for (std::size_t l = 0; l < n; ++l) df += match[w * n + l] >= 0.7f;
     // Words that fit nothing lower every score alike; they count a little less.
     weight[w] = df == 0 ? 0.6f : static_cast<float>(1.0 / (1.0 + std::log1p(static_cast<double>(df))));
+    if (words[w].negated) weight[w] = 0;  // counts against, below
   }
   double total = 0;
   for (float x : weight) total += x;
@@ -420,7 +512,8 @@ std::vector<candidate> grounder::rank(std::string_view expression) const {
       if (lw.field != 0) continue;
       ++name_words;
       float best = 0;
-      for (std::size_t w = 0; w < words.size(); ++w) best = std::max(best, sim(w, lw.vocab));
+      for (std::size_t w = 0; w < words.size(); ++w)
+        if (!words[w].negated) best = std::max(best, sim(w, lw.vocab));
       name_cover += best;
     }
     name_cover = name_words ? name_cover / static_cast<double>(name_words) : 0;
@@ -430,13 +523,18 @@ std::vector<candidate> grounder::rank(std::string_view expression) const {
     double type_bonus = 0;
     for (std::size_t w = 0; w < words.size(); ++w)
       for (const auto& lw : e.words)
-        if (lw.field == 1 && sim(w, lw.vocab) >= 0.85f) {
+        if (!words[w].negated && lw.field == 1 && sim(w, lw.vocab) >= 0.85f) {
           type_bonus += 0.04;
           break;
         }
     s += std::min(type_bonus, 0.08);
+    // A negated word the landmark has ("the hallway without paintings" and a hallway decorated
+    // with a painting) speaks against it.
+    for (std::size_t w = 0; w < words.size(); ++w)
+      if (words[w].negated && match[w * n + l] >= 0.7f) s -= 0.3;
     // Attribute agreement: a colour, material or cuisine the landmark does not have.
     for (const auto& x : words) {
+      if (x.negated) continue;
       if (x.kind == colour) {
         auto cc = canonical_colour(x.text);
         if (std::find(e.colours.begin(), e.colours.end(), cc) == e.colours.end())
@@ -469,8 +567,13 @@ grounding grounder::ground(std::string_view expression) const {
   if (ranked.size() > 1) g.runner_up = ranked[1];
   g.margin = g.best.score - g.runner_up.score;
   const auto& o = index_->options;
+  // An exact name needs no anchor; otherwise some word of the expression must name the best
+  // landmark (its name, type or an attribute) by more than vector relatedness: "the stairs"
+  // on a map without stairs is unknown, not the door (stairs ~ door 0.57 in the vectors).
+  const bool exact = g.best.score > 1.0;  // rank gives an exact name 1.05 and more
   if (g.best.score < o.min_score ||
-      (g.best.score < o.confident_score && g.margin < o.clear_margin)) {
+      (g.best.score < o.confident_score && g.margin < o.clear_margin) ||
+      (!exact && index_->anchor(expression, g.best.landmark) < k_min_anchor)) {
     g.result = outcome::unknown;
   } else if (ranked.size() > 1 && g.margin < o.ambiguity_margin) {
     g.result = outcome::ambiguous;
@@ -616,12 +719,95 @@ void cross_check(std::string_view command, std::vector<rer::span>& spans, const 
     }
     spans = std::move(merged);
   }
+  {
+    // An expression that fits several landmarks or none, followed by a description the tagger
+    // left out ("the chair" + " that is not blue"), is widened over it when the whole grounds.
+    const auto toks = rer::tokenize(command);
+    for (std::size_t i = 0; i < spans.size(); ++i) {
+      span& s = spans[i];
+      if (s.kind != span_kind::expression) continue;
+      const std::size_t limit = i + 1 < spans.size() ? spans[i + 1].begin : command.size();
+      std::size_t t = 0;
+      while (t < toks.size() && toks[t].begin < s.end) ++t;
+      std::size_t joints = 0, words = 0, end = s.end;
+      for (; t < toks.size() && toks[t].end <= limit; ++t) {
+        const std::string w = lower_copy(command.substr(toks[t].begin, toks[t].end - toks[t].begin));
+        if (words == 0 && in(k_joint_words, w)) {
+          ++joints;
+          continue;
+        }
+        if (joints == 0) break;
+        if (w == "the" || w == "a" || w == "an") continue;
+        if (!std::all_of(w.begin(), w.end(), [](char c) { return is_word_char(static_cast<unsigned char>(c)); }) ||
+            in(k_stop, w) || in(k_task_words, w) || g.support(w) < 1.0 || words == 3)
+          break;
+        ++words;
+        end = toks[t].end;
+      }
+      if (words == 0 || g.ground(s.text).result == outcome::grounded) continue;
+      const std::string wider(command.substr(s.begin, end - s.begin));
+      if (g.ground(wider).result != outcome::grounded) continue;
+      s.end = end;
+      s.text = wider;
+      s.note = "widened over its description";
+    }
+  }
+  {
+    // "<expression> in/with/without/that is not ... <expression>" describing one landmark is one
+    // expression ("the coffee machine" + "the kitchenette" of a machine located in the
+    // kitchenette; "the desk" + "wooden" in "the desk that is not wooden"): the whole grounds to
+    // a landmark that neither part grounds elsewhere.
+    auto is_joint = [&](std::string_view gap) {
+      if (gap.empty() || gap.front() != ' ' || gap.back() != ' ') return false;
+      const auto ws = words_of(gap);
+      if (ws.empty()) return false;
+      for (std::size_t i = 0; i < gap.size(); ++i)
+        if (!is_word_char(static_cast<unsigned char>(gap[i])) && gap[i] != ' ') return false;
+      return std::all_of(ws.begin(), ws.end(), [&](const std::string& w) { return in(k_joint_words, w); });
+    };
+    std::vector<span> merged;
+    for (auto& s : spans) {
+      if (s.kind == span_kind::expression && !merged.empty() &&
+          merged.back().kind == span_kind::expression && merged.back().end <= s.begin) {
+        const std::string gap = lower_copy(command.substr(merged.back().end, s.begin - merged.back().end));
+        if (is_joint(gap)) {
+          const std::string whole(command.substr(merged.back().begin, s.end - merged.back().begin));
+          const auto gw = g.ground(whole);
+          const auto ga = g.ground(merged.back().text), gb = g.ground(s.text);
+          auto fits = [&](const grounding& part) {
+            return part.result != outcome::grounded || part.best.key == gw.best.key;
+          };
+          if (gw.result == outcome::grounded && fits(ga) && fits(gb)) {
+            merged.back().end = s.end;
+            merged.back().text = whole;
+            merged.back().note = "joined: both parts describe one landmark";
+            continue;
+          }
+        }
+      }
+      merged.push_back(std::move(s));
+    }
+    spans = std::move(merged);
+  }
   std::vector<span> out;
   for (auto& s : spans) {
     if (s.kind != span_kind::expression) continue;
+    // An article alone ("a" in "visit a later one") refers to nothing, unless a landmark has
+    // that name.
+    if (const auto ws = words_of(s.text);
+        ws.size() == 1 && (ws[0] == "a" || ws[0] == "an" || ws[0] == "the")) {
+      bool is_name = false;
+      for (std::uint32_t l = 0; l < g.num_landmarks() && !is_name; ++l)
+        for (const auto& n : g.names(l)) is_name |= normalized(n) == ws[0] || lower_copy(n) == ws[0];
+      if (!is_name) continue;
+    }
     auto gr = g.ground(s.text);
     if (gr.result == outcome::unknown) {
-      if (options.drop_unsupported && gr.best.score < options.drop_below) continue;
+      // Dropped: a phrase of the task, not a place ("along the way", "in the following order").
+      // Kept as unknown: anything else that nothing matches ("the library" on an office map),
+      // so that the pipeline says so instead of translating the command without it.
+      if (options.drop_unsupported && gr.best.score < options.drop_below && is_task_phrase(s.text))
+        continue;
       s.unsure = true;
       s.note = "no landmark of the map matches";
     }

@@ -69,6 +69,53 @@ TEST(Reg, IndoorAttributesAndSynonyms) {
   EXPECT_EQ(best(o, "the front desk"), "front desk");
 }
 
+TEST(Reg, RelatedButDifferentThingsAreUnknownNotGuessed) {
+  if (!have_resources()) GTEST_SKIP() << "run scripts/setup-lexicon.sh";
+  grounder h(house(), shared_resources());
+  // Vectors say stairs ~ door, bathroom ~ kitchen: topical relatedness is no match.
+  EXPECT_EQ(best(h, "the stairs"), "<unknown>");
+  EXPECT_EQ(best(h, "the bathroom"), "<unknown>");
+  EXPECT_EQ(best(h, "the refrigerator"), "<unknown>");
+  grounder o(office(), shared_resources());
+  EXPECT_EQ(best(o, "the cafeteria"), "<unknown>");
+  EXPECT_EQ(best(o, "the stairs"), "staircase");  // a real synonym still grounds
+}
+
+TEST(Reg, NegatedAttributesCountAgainstALandmark) {
+  if (!have_resources()) GTEST_SKIP() << "run scripts/setup-lexicon.sh";
+  grounder o(office(), shared_resources());
+  EXPECT_EQ(best(o, "the hallway without paintings"), "hallway B");
+  EXPECT_EQ(best(o, "the hallway with paintings"), "hallway A");
+  grounder h(house(), shared_resources());
+  EXPECT_EQ(best(h, "the desk that is not wooden"), "desk B");
+}
+
+TEST(Reg, CrossCheckKeepsMissingPlacesAndDropsLoneArticles) {
+  if (!have_resources()) GTEST_SKIP() << "run scripts/setup-lexicon.sh";
+  grounder h(house(), shared_resources());
+  auto spans = [](std::string_view cmd, std::vector<std::pair<std::size_t, std::size_t>> at) {
+    std::vector<lang2ltl::nlp::rer::span> out;
+    for (auto [b, e] : at) {
+      lang2ltl::nlp::rer::span s;
+      s.begin = b;
+      s.end = e;
+      s.text = std::string(cmd.substr(b, e - b));
+      out.push_back(s);
+    }
+    return out;
+  };
+  const std::string cmd = "go to the couch, then the library";
+  auto found = spans(cmd, {{6, 15}, {22, 33}});
+  cross_check(cmd, found, h);
+  ASSERT_EQ(found.size(), 2u);  // the library is not on the map: kept, flagged, not dropped
+  EXPECT_TRUE(found[1].unsure);
+  const std::string cmd2 = "go to the couch and do not visit a later one";
+  auto found2 = spans(cmd2, {{6, 15}, {33, 34}});
+  cross_check(cmd2, found2, h);
+  ASSERT_EQ(found2.size(), 1u);  // "a" alone is an article, not desk A
+  EXPECT_EQ(found2[0].text, "the couch");
+}
+
 TEST(Reg, RunnerUpMarginAmbiguousUnknown) {
   if (!have_resources()) GTEST_SKIP() << "run scripts/setup-lexicon.sh";
   maps::semantic_map m("two desks");

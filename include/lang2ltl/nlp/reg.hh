@@ -92,8 +92,10 @@ class grounder {
 };
 
 struct cross_check_options {
-  /// Remove expressions that ground to nothing and whose best landmark scores below
-  /// `drop_below` (nothing of the map matches at all), instead of only flagging them.
+  /// Remove expressions that ground to nothing, whose best landmark scores below `drop_below`
+  /// and that are made of task words only ("the way", "the following order"): tagger slips,
+  /// not places. Any other unmatched expression stays, flagged unsure, so that the pipeline
+  /// reports a place the map lacks instead of silently ignoring it.
   bool drop_unsupported = true;
   double drop_below = 0.15;
   /// Add landmark names the tagger missed, and widen spans that cover part of a name.
