@@ -53,7 +53,7 @@ int run(const plan_args& a) {
     t = pipeline::pipeline(parts).translate(a.command, &*prepared);
     if (!t->formula) {
       if (a.json) {
-        std::cout << pipeline::translation_json(*t) << "\n";
+        std::cout << pipeline::ungrounded_plan_json(*t) << "\n";
       } else {
         std::cout << "no plan: the command could not be grounded on this map\n";
         for (const auto& w : t->warnings) std::cout << "  warning: " << w << "\n";

@@ -22,9 +22,10 @@ foreach(stage core ltl automata maps planning model data nlp pipeline eval apps)
   endif()
 endforeach()
 
-# CLI tests drive the real executable.
+# CLI tests drive the real executable; the serve test talks to it with httplib's client.
 if(TARGET test_apps)
   add_dependencies(test_apps lang2ltl)
+  target_link_libraries(test_apps PRIVATE PkgConfig::HTTPLIB Threads::Threads)
 endif()
 
 file(GLOB _sanity CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/sanity/*.sh")

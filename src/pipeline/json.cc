@@ -143,6 +143,15 @@ std::string plan_json(const maps::semantic_map& map, ltl::formula f,
   return j.dump();
 }
 
+std::string ungrounded_plan_json(const translation& t) {
+  json j = translation_object(t);
+  j["status"] = "ungrounded";
+  j["reason"] = t.places.empty() ? "the command names no place to plan for"
+                                 : "not every place of the command could be grounded on this map "
+                                   "(see \"spans\": ambiguous or unknown)";
+  return j.dump();
+}
+
 std::string error_json(const std::string& message, const std::string& kind) {
   return json{{"error", message}, {"kind", kind}}.dump();
 }

@@ -30,6 +30,10 @@ std::string plan_json(const maps::semantic_map& map, ltl::formula f,
                       const planning::plan_result& r, const std::string& steps,
                       const translation* t = nullptr);
 
+/// `plan --json` when the command could not be grounded (no formula to plan for): the
+/// translation's fields plus {"status": "ungrounded", "reason"}.
+std::string ungrounded_plan_json(const translation& t);
+
 /// {"error": message, "kind": "input" | "model" | "io" | "limit" | "internal"}.
 std::string error_json(const std::string& message, const std::string& kind = "input");
 
