@@ -99,11 +99,11 @@ TEST(EvalCli, ChartsArePngFiles) {
 }
 
 TEST(EvalCli, ModelSourceWithoutModelSaysSo) {
-  // A split no model ships for (the models folder is the project's, not ours to fill).
-  const auto model = fs::path(L2L_SOURCE_DIR) / "models" / "lifted_ltl_type_3_42_fold1.l2lw";
-  if (fs::exists(model))
-    GTEST_SKIP() << "a model ships for this split";
+  // A project home with no models folder: the split's shipped model is missing.
+  temp_dir home;
+  ::setenv("LANG2LTL_HOME", home.path.c_str(), 1);
   auto r = run_eval_cli("eval lifted --source model --split ltl_type_3_42_fold1" + data_arg());
+  ::unsetenv("LANG2LTL_HOME");
   EXPECT_EQ(r.status, 2) << r.out;
   EXPECT_NE(r.out.find("no shipped model for split ltl_type_3_42_fold1"), std::string::npos)
       << r.out;
