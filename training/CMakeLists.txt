@@ -1,9 +1,9 @@
 # Training code: the only place that includes libtorch (docs/training.md). Built with
 # -DL2L_TRAINING=ON; needs libtorch-dev (and libopenblas0-openmp as the BLAS for speed).
 find_package(Torch REQUIRED)
-add_library(l2l_training STATIC lifted_corpus.cc trainer.cc)
+add_library(l2l_training STATIC lifted_corpus.cc oov_map.cc trainer.cc)
 target_include_directories(l2l_training PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")
-target_link_libraries(l2l_training PUBLIC l2l_nlp l2l_data l2l_model PRIVATE ${TORCH_LIBRARIES})
+target_link_libraries(l2l_training PUBLIC l2l_nlp l2l_data l2l_model l2l_automata PRIVATE ${TORCH_LIBRARIES})
 # The app gets `lang2ltl train` only in training builds.
 target_link_libraries(lang2ltl PRIVATE l2l_training)
 target_compile_definitions(lang2ltl PRIVATE L2L_HAVE_TRAINING=1)

@@ -2,11 +2,14 @@
 #include "lifted_corpus.hh"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
 #include "lang2ltl/core/error.hh"
+#include "lang2ltl/data/synthetic.hh"
 
 namespace lang2ltl::training {
 
@@ -122,7 +125,9 @@ corpus build_corpus(const std::string& data_dir, const corpus_options& o) {
   // The permutation expansion of the paper is a no-op here: slots are numbered by first
   // mention, so every permutation of a row gives the same (source, program) pair.
   std::vector<pair_example> human;
-  for (const auto& r : rows) {
+  std::vector<std::size_t> human_row;  // index into rows
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const auto& r = rows[i];
     auto cmd = nlp::tokenize_lifted(r.utterance);
     auto prog = nlp::program_for_formula(r.ltl, cmd, o.style, r.pattern_type);
     if (!prog) {
@@ -130,10 +135,39 @@ corpus build_corpus(const std::string& data_dir, const corpus_options& o) {
       continue;
     }
     human.push_back({cmd.tokens, *prog, r.pattern_type, data::num_props(r)});
+    human_row.push_back(i);
+  }
+  // validation: a seeded choice of distinct sentences (all rows with that source), kept out of
+  // everything below
+  if (o.validation > 0) {
+    std::map<std::vector<std::string>, std::vector<std::size_t>> by_source;
+    for (std::size_t i = 0; i < human.size(); ++i) by_source[human[i].source].push_back(i);
+    std::vector<const std::vector<std::size_t>*> groups;
+    for (const auto& [src, idx] : by_source) groups.push_back(&idx);
+    std::mt19937_64 vrng(0x9e3779b97f4a7c15ull + static_cast<std::uint64_t>(o.validation));  // same set for every seed
+    std::shuffle(groups.begin(), groups.end(), vrng);
+    std::vector<bool> drop(human.size(), false);
+    for (std::size_t g = 0; g < groups.size() && g < static_cast<std::size_t>(o.validation); ++g) {
+      for (auto i : *groups[g]) drop[i] = true;
+      c.validation.push_back(rows[human_row[(*groups[g]).front()]]);
+    }
+    std::vector<pair_example> kept;
+    for (std::size_t i = 0; i < human.size(); ++i)
+      if (!drop[i]) kept.push_back(std::move(human[i]));
+    human = std::move(kept);
   }
   c.human_rows = human.size();
-  for (int rep = 0; rep < o.human_repeat; ++rep)
-    c.examples.insert(c.examples.end(), human.begin(), human.end());
+  // each row human_repeat times; rows of rare pattern types more often (min_type_examples)
+  std::map<std::string, int> per_type;
+  for (const auto& e : human) ++per_type[e.pattern];
+  for (const auto& e : human) {
+    int rep = o.human_repeat;
+    if (o.min_type_examples > 0) {
+      const int need = (o.min_type_examples + per_type[e.pattern] - 1) / per_type[e.pattern];
+      rep = std::max(rep, std::min(need, 4 * std::max(1, o.human_repeat)));
+    }
+    for (int k = 0; k < rep; ++k) c.examples.push_back(e);
+  }
 
   std::mt19937_64 rng(o.seed);
   // list-length variants, never of a held-out (pattern, n) nor a held-out type
@@ -142,6 +176,8 @@ corpus build_corpus(const std::string& data_dir, const corpus_options& o) {
       if (!is_list_pattern(e.pattern)) continue;
       for (int k = 1; k <= o.max_list; ++k) {
         if (k == e.n || c.held.excludes(e.pattern, k)) continue;
+        // visit of one place is F a, as lower_restricted_avoidance with count 1
+        if (k == 1 && e.pattern == "visit" && c.held.excludes("lower_restricted_avoidance", 1)) continue;
         if (k == 1 && (e.pattern == "sequenced_visit" || e.pattern == "ordered_visit" ||
                        e.pattern == "strictly_ordered_visit"))
           continue;
@@ -182,6 +218,32 @@ corpus build_corpus(const std::string& data_dir, const corpus_options& o) {
       e.pattern = a.pattern + (is_or ? "|" : "&") + b.pattern;
       c.examples.push_back(std::move(e));
       ++c.synthetic;
+    }
+  }
+  // commands from the project's grammar, never of a held-out (pattern, n) nor type
+  if (o.synthetic > 0) {
+    data::synth_options so;
+    so.composition_rate = o.synthetic_composition_rate;
+    data::exclude_held_out(so, c.held);
+    data::synthesizer gen(so);
+    for (auto& r : gen.generate(static_cast<std::size_t>(o.synthetic), o.seed * 7919 + 3)) {
+      // belt and braces: the generator's exclusions must have held
+      if (r.pattern_type.find('+') == std::string::npos) {
+        if (c.held.excludes(r.pattern_type, data::num_props(r)))
+          throw error(error::kind::internal, "synthetic example of held-out " + r.pattern_type);
+      } else {
+        std::istringstream parts(r.pattern_type);
+        for (std::string p; std::getline(parts, p, '+');)
+          if (c.held.pattern_types.count(p))
+            throw error(error::kind::internal, "synthetic composition with held-out " + p);
+      }
+      auto cmd = nlp::tokenize_lifted(r.utterance);
+      if (cmd.tokens.empty() || cmd.tokens.size() > 80) continue;
+      auto prog = nlp::program_for_formula(r.ltl, cmd, o.style, r.pattern_type);
+      if (!prog || prog->size() > 80) continue;
+      c.examples.push_back({cmd.tokens, *prog, r.pattern_type, data::num_props(r)});
+      ++c.synthetic;
+      ++c.grammar_synthetic;
     }
   }
   return c;

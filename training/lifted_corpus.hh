@@ -30,7 +30,18 @@ struct corpus_options {
   nlp::target_style style = nlp::target_style::macro;
   int human_repeat = 4;          ///< each human row appears this many times per epoch
   int max_list = 7;              ///< synthetic list lengths 1..max_list
-  int compositions = 6000;       ///< synthetic and/or compositions
+  int compositions = 6000;       ///< synthetic and/or compositions of two human rows
+  /// Commands drawn from the project's English grammar (data::synthesizer), with the split's
+  /// held-out (pattern, n) pairs and types excluded (data::exclude_held_out).
+  int synthetic = 0;
+  double synthetic_composition_rate = 0.25;  ///< share of those that are 2-3 pattern compositions
+  /// Human rows of a pattern type with few rows are repeated until the type has at least this
+  /// many examples per epoch (0: no upsampling beyond human_repeat).
+  int min_type_examples = 0;
+  /// Distinct human training sentences moved to `corpus::validation` (seeded choice), never
+  /// trained on, nor used for synthetic variants or compositions. The choice depends only on the
+  /// split and this number, so runs with different seeds share it.
+  int validation = 0;
   std::uint64_t seed = 1;
 };
 
@@ -39,6 +50,8 @@ struct corpus {
   std::size_t human_rows = 0;       ///< distinct human rows used
   std::size_t skipped_rows = 0;     ///< rows with no program (a letter missing from the text)
   std::size_t synthetic = 0;
+  std::size_t grammar_synthetic = 0;  ///< of `synthetic`, drawn from data::synthesizer
+  std::vector<data::lifted_example> validation;  ///< held-out human rows (options.validation)
   data::held_out held;              ///< what the split holds out (and synthetic data avoids)
 };
 

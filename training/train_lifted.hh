@@ -21,7 +21,7 @@ struct train_options {
   std::string work_dir;          ///< checkpoints and logs
   bool resume = false;           ///< continue from work_dir's checkpoint
   int threads = 1;
-  int epochs = 10;
+  int epochs = 8;
   int batch = 64;
   float lr = 2e-3f;
   float word_dropout = 0.1f;     ///< words replaced by <unk> during training
@@ -32,8 +32,20 @@ struct train_options {
   int enc_layers = 1;
   int dec_hidden = 128;
   int dec_layers = 1;
-  int compositions = 1500;
+  int compositions = 1000;
   int human_repeat = 2;          ///< each human row appears this many times per epoch
+  int synthetic = 10000;         ///< commands from data::synthesizer (held-out material excluded)
+  float synthetic_composition_rate = 0.25f;  ///< share of those that are compositions
+  int min_type_examples = 120;   ///< upsample rare pattern types to this many examples per epoch
+  /// Distinct human training sentences held out as a validation set (scored after every epoch,
+  /// equivalence verdicts; never trained on). 0: none.
+  int validation = 0;
+  float label_smoothing = 0.0f;
+  /// Pretrained vectors (nlp::embeddings, .cache/lexicon/vectors.bin) for the baked-in map of
+  /// unknown words to their nearest known word (training/oov_map.hh); empty or absent: no map.
+  std::string vectors;
+  int oov_words = 30000;         ///< the vectors' most frequent words the map considers
+  float oov_min_cosine = 0.6f;   ///< least cosine of a map entry
   nlp::target_style style = nlp::target_style::macro;
   bool progress = true;          ///< the progress bar on `log`
 };

@@ -15,6 +15,17 @@
 #include "lang2ltl/core/error.hh"
 #include "lang2ltl/data/splits.hh"
 #include "lang2ltl/nlp/lifted_translator.hh"
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <vector>
+
+#include "lang2ltl/automata/equivalence.hh"
+#include "lang2ltl/ltl/parse.hh"
+#include "lang2ltl/model/weights.hh"
+#include "lang2ltl/nlp/embeddings.hh"
+#include "oov_map.hh"
 #include "train_lifted.hh"
 
 namespace {
@@ -51,6 +62,76 @@ int score(const std::string& data_dir, const std::string& model, const std::stri
   return 0;
 }
 
+
+// Equivalence accuracy of models on splits' test rows, as `lang2ltl eval lifted` scores them
+// (semantic equivalence to the gold formula; a prediction that does not parse is a syntax
+// error), by pattern and number of propositions, beside the paper model on the same rows.
+// MODEL may contain {split}, replaced by each split's name.
+int eval_splits(const std::string& data_dir, const std::string& model_pattern,
+                const std::vector<std::string>& splits, int beam) {
+  using namespace lang2ltl;
+  automata::language_checker checker;
+  std::map<std::pair<std::string, std::string>, bool> verdicts;
+  struct tally { long ok = 0, paper = 0, n = 0; };
+  std::map<std::string, tally> by_pattern, by_nprops;
+  tally all;
+  long syntax = 0;
+  std::vector<double> accs;
+  for (const auto& split : splits) {
+    std::string model = model_pattern;
+    if (auto at = model.find("{split}"); at != std::string::npos) model.replace(at, 7, split);
+    std::ifstream in(data_dir + "/lang2ltl_lifted/splits/" + split + ".test.tsv.gz", std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    auto rows = data::parse_split_tsv(data::gunzip(s.str()));
+    if (!rows.ok()) throw std::runtime_error(rows.message());
+    auto tr = nlp::load_lifted_translator(model);
+    std::unordered_map<std::string, std::string> memo;
+    tally t;
+    for (const auto& r : rows.value) {
+      auto it = memo.find(r.utterance);
+      if (it == memo.end())
+        it = memo.emplace(r.utterance, tr.translate(r.utterance, {.beam = beam}).ltl).first;
+      const auto& pred = it->second;
+      bool good;
+      auto key = std::make_pair(pred, r.ltl);
+      if (auto v = verdicts.find(key); v != verdicts.end()) {
+        good = v->second;
+      } else {
+        auto f = ltl::parse_lbt(pred), g = ltl::parse_lbt(r.ltl);
+        if (!f.ok()) ++syntax;
+        good = pred == r.ltl || (f.ok() && g.ok() && checker.are_equivalent(f.value, g.value));
+        verdicts.emplace(key, good);
+        if (checker.cache_size() > 20000) checker.clear_cache();
+      }
+      for (auto* x : {&t, &all, &by_pattern[r.pattern_type], &by_nprops[std::to_string(r.nprops)]}) {
+        x->ok += good;
+        x->paper += r.t5_tcd_correct;
+        x->n += 1;
+      }
+      if (!good && std::getenv("L2L_SHOW_ERRORS"))
+        std::cout << "WRONG\t" << r.pattern_type << "\t" << r.utterance << "\t" << pred << "\t" << r.ltl << "\n";
+    }
+    accs.push_back(100.0 * t.ok / t.n);
+    std::printf("%-26s %6ld rows  ours %6.2f %%  paper %6.2f %%  (%s)\n", split.c_str(), t.n,
+                100.0 * t.ok / t.n, 100.0 * t.paper / t.n, model.c_str());
+    std::fflush(stdout);
+  }
+  auto show = [](const char* what, const std::map<std::string, tally>& m) {
+    for (const auto& [k, v] : m)
+      std::printf("  %-8s %-28s %6ld rows  ours %6.2f %%  paper %6.2f %%\n", what, k.c_str(), v.n,
+                  100.0 * v.ok / v.n, 100.0 * v.paper / v.n);
+  };
+  show("pattern", by_pattern);
+  show("nprops", by_nprops);
+  double mean = 0;
+  for (double a : accs) mean += a;
+  mean /= static_cast<double>(accs.size());
+  std::printf("ALL %zu splits: mean %.2f %%, row-weighted %.2f %% (paper %.2f %%), %ld rows, "
+              "%ld syntax errors\n", splits.size(), mean, 100.0 * all.ok / all.n,
+              100.0 * all.paper / all.n, all.n, syntax);
+  return 0;
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -59,6 +140,105 @@ int main(int argc, char** argv) {
     std::string what = argc > 1 ? argv[1] : "";
     if (what == "tiny-fixture" && argc == 3) {
       training::write_tiny_fixture(argv[2]);
+      return 0;
+    }
+    if (what == "add-oov" && argc >= 5) {
+      // add-oov IN OUT VECTORS [MAX_WORDS] [MIN_COSINE]
+      auto w = model::load_weights(argv[2]);
+      training::oov_map_options oo;
+      if (argc > 5) oo.max_words = std::stoul(argv[5]);
+      if (argc > 6) oo.min_cosine = std::stof(argv[6]);
+      auto n = training::add_oov_map(w, nlp::load_embeddings(argv[4]), oo);
+      model::save_weights(w, argv[3]);
+      std::cerr << "wrote " << argv[3] << " with " << n << " oov_map entries\n";
+      return 0;
+    }
+    if (what == "eval" && argc >= 5) {
+      // eval DATA MODEL[{split}] SPLIT... [beam=N]
+      std::vector<std::string> splits;
+      int beam = 1;
+      for (int i = 4; i < argc; ++i) {
+        std::string a = argv[i];
+        if (a.rfind("beam=", 0) == 0) beam = std::stoi(a.substr(5));
+        else splits.push_back(a);
+      }
+      return eval_splits(argv[2], argv[3], splits, beam);
+    }
+    if (what == "bench" && argc >= 4) {
+      // bench MODEL FILE [BEAM]: per-command wall time of translate() on one thread over the
+      // utterances of FILE (evalfile format or one command per line), after one warm-up pass
+      auto t0 = std::chrono::steady_clock::now();
+      auto tr = nlp::load_lifted_translator(argv[2]);
+      double load_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      std::vector<std::string> cmds;
+      std::ifstream in(argv[3]);
+      for (std::string l; std::getline(in, l);) {
+        std::vector<std::string> f;
+        std::istringstream ls(l);
+        for (std::string x; std::getline(ls, x, '\t');) f.push_back(x);
+        if (!f.empty()) cmds.push_back(f.size() >= 3 ? f[2] : f[0]);
+      }
+      const int beam = argc > 4 ? std::stoi(argv[4]) : 1;
+      for (const auto& c : cmds) (void)tr.translate(c, {.beam = beam});
+      std::vector<double> ms;
+      std::clock_t c0 = std::clock();
+      for (const auto& c : cmds) {
+        auto a = std::chrono::steady_clock::now();
+        (void)tr.translate(c, {.beam = beam});
+        ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - a).count());
+      }
+      double cpu_ms = 1000.0 * static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC / static_cast<double>(cmds.size());
+      std::sort(ms.begin(), ms.end());
+      std::printf("%s: %zu commands, ensemble %zu, beam %d: wall p50 %.3f ms, p99 %.3f ms, CPU %.3f ms/command, load %.1f ms\n",
+                  argv[2], ms.size(), tr.ensemble_size(), beam, ms[ms.size() / 2],
+                  ms[std::min(ms.size() - 1, ms.size() * 99 / 100)], cpu_ms, load_ms);
+      return 0;
+    }
+    if (what == "ensemble" && argc >= 4) {
+      // ensemble OUT IN... : one file whose members are the given models (decoded together)
+      model::weights out;
+      const int k = argc - 3;
+      for (int m = 0; m < k; ++m) {
+        auto w = model::load_weights(argv[3 + m]);
+        if (w.meta.count("ensemble")) throw std::invalid_argument("nested ensemble");
+        const std::string pre = "m" + std::to_string(m) + ".";
+        for (auto& [key, v] : w.meta) out.meta[pre + key] = v;
+        for (auto& [name, t] : w.tensors) out.tensors[pre + name] = std::move(t);
+        if (m == 0) {
+          out.meta["model"] = w.meta_at("model");
+          out.meta["split"] = w.meta_at("split");
+          out.meta["program_vocab"] = w.meta_at("program_vocab");
+        }
+      }
+      out.meta["ensemble"] = std::to_string(k);
+      model::save_weights(out, argv[2]);
+      auto tr = nlp::load_lifted_translator(argv[2]);  // checks it loads
+      std::cerr << "wrote " << argv[2] << ": ensemble of " << tr.ensemble_size() << "\n";
+      return 0;
+    }
+    if (what == "evalfile" && argc >= 4) {
+      // evalfile MODEL FILE [BEAM]: FILE has PATTERN<TAB>N<TAB>UTTERANCE<TAB>LTL lines
+      auto tr = nlp::load_lifted_translator(argv[2]);
+      automata::language_checker checker;
+      std::ifstream in(argv[3]);
+      int ok = 0, n = 0;
+      for (std::string l; std::getline(in, l);) {
+        std::vector<std::string> f;
+        std::istringstream ls(l);
+        for (std::string x; std::getline(ls, x, '\t');) f.push_back(x);
+        if (f.size() < 4) continue;
+        auto pred = tr.translate(f[2], {.beam = argc > 4 ? std::stoi(argv[4]) : 1});
+        auto a = ltl::parse_lbt(pred.ltl), b = ltl::parse_lbt(f[3]);
+        bool good = pred.ltl == f[3] || (a.ok() && b.ok() && checker.are_equivalent(a.value, b.value));
+        ok += good;
+        ++n;
+        if (!good && std::getenv("L2L_SHOW_ERRORS")) {
+          std::cout << "WRONG\t" << f[0] << "/" << f[1] << "\t" << f[2] << "\t";
+          for (const auto& t : pred.program) std::cout << t << " ";
+          std::cout << "\n";
+        }
+      }
+      std::printf("%s: %d/%d = %.2f %%\n", argv[3], ok, n, 100.0 * ok / std::max(1, n));
       return 0;
     }
     if (what == "score" && argc >= 5)
@@ -79,6 +259,13 @@ int main(int argc, char** argv) {
         auto eq = a.find('=');
         if (eq == std::string::npos) continue;
         auto k = a.substr(0, eq);
+        if (k == "synth_rate") { o.synthetic_composition_rate = std::stof(a.substr(eq + 1)); continue; }
+        if (k == "label_smoothing") { o.label_smoothing = std::stof(a.substr(eq + 1)); continue; }
+        if (k == "dropout") { o.dropout = std::stof(a.substr(eq + 1)); continue; }
+        if (k == "word_dropout") { o.word_dropout = std::stof(a.substr(eq + 1)); continue; }
+        if (k == "lr") { o.lr = std::stof(a.substr(eq + 1)); continue; }
+        if (k == "vectors") { o.vectors = a.substr(eq + 1); continue; }
+        if (k == "oov_min_cosine") { o.oov_min_cosine = std::stof(a.substr(eq + 1)); continue; }
         int v = std::stoi(a.substr(eq + 1));
         if (k == "emb") o.emb = v;
         else if (k == "enc_hidden") o.enc_hidden = v;
@@ -88,6 +275,10 @@ int main(int argc, char** argv) {
         else if (k == "compositions") o.compositions = v;
         else if (k == "repeat") o.human_repeat = v;
         else if (k == "batch") o.batch = v;
+        else if (k == "synthetic") o.synthetic = v;
+        else if (k == "min_type") o.min_type_examples = v;
+        else if (k == "validation") o.validation = v;
+        else if (k == "oov_words") o.oov_words = v;
         else throw std::invalid_argument("unknown option " + k);
       }
       return training::train_lifted(o, std::cerr);

@@ -15,9 +15,13 @@
 #include <random>
 #include <sstream>
 
+#include "lang2ltl/automata/equivalence.hh"
 #include "lang2ltl/core/error.hh"
+#include "lang2ltl/ltl/parse.hh"
 #include "lang2ltl/model/weights.hh"
+#include "lang2ltl/nlp/lifted_translator.hh"
 #include "lifted_corpus.hh"
+#include "oov_map.hh"
 #include "train_lifted.hh"
 
 namespace lang2ltl::training {
@@ -185,6 +189,10 @@ int train_lifted(const train_options& o, std::ostream& log) {
   co.seed = o.seed;
   co.compositions = o.compositions;
   co.human_repeat = o.human_repeat;
+  co.synthetic = o.synthetic;
+  co.synthetic_composition_rate = o.synthetic_composition_rate;
+  co.min_type_examples = o.min_type_examples;
+  co.validation = o.validation;
   auto corp = build_corpus(o.data_dir, co);
   auto vocab = build_vocabulary(corp);
   const auto first_word = static_cast<std::int64_t>(2 + nlp::max_slots + nlp::max_counts);
@@ -201,7 +209,8 @@ int train_lifted(const train_options& o, std::ostream& log) {
   }
   log << "lifted corpus" << (o.split.empty() ? std::string(" (all human data)") : " (split " + o.split + ")")
       << ": " << corp.human_rows << " human rows (" << corp.skipped_rows << " skipped), "
-      << corp.synthetic << " synthetic, " << ex.size() << " examples per epoch, vocabulary "
+      << corp.synthetic << " synthetic (" << corp.grammar_synthetic << " from the grammar), "
+      << corp.validation.size() << " validation, " << ex.size() << " examples per epoch, vocabulary "
       << vocab.size() << "\n";
 
   net_config cfg{static_cast<int>(vocab.size()), static_cast<int>(nlp::program_tokens().size()),
@@ -209,7 +218,63 @@ int train_lifted(const train_options& o, std::ostream& log) {
   lifted_net net(cfg);
   torch::optim::Adam opt(net->parameters(), torch::optim::AdamOptions(o.lr));
 
+  std::string oov_text;
+  if (!o.vectors.empty() && fs::exists(o.vectors)) {
+    auto vecs = nlp::load_embeddings(o.vectors);
+    auto map = build_oov_map(vocab, vecs, {static_cast<std::size_t>(o.oov_words), o.oov_min_cosine});
+    oov_text = format_oov_map(map);
+    log << "oov map: " << map.size() << " unknown words mapped to known ones (" << o.vectors << ")\n";
+  }
+  auto make_meta = [&](double total_s) {
+  std::map<std::string, std::string> meta;
+  meta["model"] = "lifted_translator";
+  meta["split"] = o.split.empty() ? "all" : o.split;
+  meta["seed"] = std::to_string(o.seed);
+  meta["epochs"] = std::to_string(o.epochs);
+  meta["target_style"] = o.style == nlp::target_style::macro ? "macro" : "raw";
+  meta["examples_per_epoch"] = std::to_string(ex.size());
+  meta["human_rows"] = std::to_string(corp.human_rows);
+  meta["compositions"] = std::to_string(o.compositions);
+  meta["human_repeat"] = std::to_string(o.human_repeat);
+  meta["train_seconds"] = std::to_string(static_cast<int>(total_s));
+  meta["source_vocab"] = join_lines(vocab.tokens());
+  std::vector<std::string> out_tokens(nlp::program_tokens().begin(), nlp::program_tokens().end());
+  meta["program_vocab"] = join_lines(out_tokens);
+  if (!oov_text.empty()) {
+    meta["oov_map"] = oov_text;
+    meta["oov_map_options"] = std::to_string(o.oov_words) + " " + std::to_string(o.oov_min_cosine);
+  }
+  meta["synthetic"] = std::to_string(o.synthetic);
+  meta["min_type_examples"] = std::to_string(o.min_type_examples);
+  meta["validation"] = std::to_string(corp.validation.size());
+  return meta;
+  };
+  // validation accuracy (equivalence) of the current network through the lean inference path
+  automata::language_checker checker;
+  auto validate = [&]() -> double {
+    if (corp.validation.empty()) return -1;
+    net->eval();
+    auto w = std::make_shared<const model::weights>(export_weights(net, make_meta(0)));
+    nlp::lifted_translator tr(w);
+    int ok = 0;
+    for (const auto& r : corp.validation) {
+      auto got = tr.translate(r.utterance).ltl;
+      bool good = got == r.ltl;
+      if (!good) {
+        auto f = ltl::parse_lbt(got), g = ltl::parse_lbt(r.ltl);
+        good = f.ok() && g.ok() && checker.are_equivalent(f.value, g.value);
+      }
+      ok += good;
+    }
+    net->train();
+    return 100.0 * ok / static_cast<double>(corp.validation.size());
+  };
   fs::create_directories(o.work_dir);
+  if (!corp.validation.empty()) {  // for `l2l-train evalfile`
+    std::ofstream v(o.work_dir + "/validation.tsv");
+    for (const auto& r : corp.validation)
+      v << r.pattern_type << "\t" << data::num_props(r) << "\t" << r.utterance << "\t" << r.ltl << "\n";
+  }
   const std::string ckpt = o.work_dir + "/checkpoint.pt";
   const std::string ckpt_meta = o.work_dir + "/checkpoint.txt";
   std::mt19937_64 rng(o.seed);
@@ -262,7 +327,8 @@ int train_lifted(const train_options& o, std::ostream& log) {
       auto logits = net->forward(bt.src, bt.src_len, bt.tgt_in);
       auto loss = torch::nn::functional::cross_entropy(
           logits.reshape({-1, cfg.vocab_out}), bt.tgt_out.reshape({-1}),
-          torch::nn::functional::CrossEntropyFuncOptions().ignore_index(0));
+          torch::nn::functional::CrossEntropyFuncOptions().ignore_index(0).label_smoothing(
+              o.label_smoothing));
       loss.backward();
       torch::nn::utils::clip_grad_norm_(net->parameters(), 1.0);
       opt.step();
@@ -283,7 +349,11 @@ int train_lifted(const train_options& o, std::ostream& log) {
     }
     double ep_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_epoch).count();
     log << "\nepoch " << epoch + 1 << " done: loss " << std::setprecision(4) << loss_sum / loss_n
-        << ", " << format_duration(ep_s) << "\n";
+        << ", " << format_duration(ep_s);
+    if (!corp.validation.empty())
+      log << ", validation " << std::setprecision(2) << validate() << " % of "
+          << corp.validation.size();
+    log << "\n";
     // checkpoint (atomic replace)
     {
       torch::serialize::OutputArchive ar, mar, oar;
@@ -301,20 +371,7 @@ int train_lifted(const train_options& o, std::ostream& log) {
   }
   double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   net->eval();
-  std::map<std::string, std::string> meta;
-  meta["model"] = "lifted_translator";
-  meta["split"] = o.split.empty() ? "all" : o.split;
-  meta["seed"] = std::to_string(o.seed);
-  meta["epochs"] = std::to_string(o.epochs);
-  meta["target_style"] = o.style == nlp::target_style::macro ? "macro" : "raw";
-  meta["examples_per_epoch"] = std::to_string(ex.size());
-  meta["human_rows"] = std::to_string(corp.human_rows);
-  meta["compositions"] = std::to_string(o.compositions);
-  meta["human_repeat"] = std::to_string(o.human_repeat);
-  meta["train_seconds"] = std::to_string(static_cast<int>(total_s));
-  meta["source_vocab"] = join_lines(vocab.tokens());
-  std::vector<std::string> out_tokens(nlp::program_tokens().begin(), nlp::program_tokens().end());
-  meta["program_vocab"] = join_lines(out_tokens);
+  auto meta = make_meta(total_s);
   auto w = export_weights(net, meta);
   if (auto parent = fs::path(o.out).parent_path(); !parent.empty()) fs::create_directories(parent);
   model::save_weights(w, o.out);

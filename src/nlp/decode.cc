@@ -13,7 +13,7 @@ namespace lang2ltl::nlp {
 namespace {
 
 struct hypothesis {
-  model::decoder_state state;
+  std::vector<model::decoder_state> states;  // one per member
   program_grammar grammar;
   std::vector<std::int32_t> tokens;
   float log_prob = 0;
@@ -35,22 +35,57 @@ void allowed_log_probs(const program_grammar& g, std::vector<float>& logits) {
     if (std::isfinite(l)) l -= lz;
 }
 
+// The next-token log-probabilities of `h` (advancing its states): each member's renormalized
+// log-probabilities, averaged, renormalized again (a no-op for one member).
+void next_log_probs(std::span<const ensemble_member> members,
+                    const std::vector<model::encoded_source>& srcs, hypothesis& h,
+                    std::vector<float>& logits, std::vector<float>& scratch) {
+  if (members.size() == 1) {
+    members[0].net->step(srcs[0], h.states[0], h.last, logits);
+    allowed_log_probs(h.grammar, logits);
+    return;
+  }
+  std::fill(logits.begin(), logits.end(), 0.f);
+  for (std::size_t m = 0; m < members.size(); ++m) {
+    members[m].net->step(srcs[m], h.states[m], h.last, scratch);
+    allowed_log_probs(h.grammar, scratch);
+    for (std::size_t t = 0; t < logits.size(); ++t) logits[t] += scratch[t];
+  }
+  const float inv = 1.f / static_cast<float>(members.size());
+  for (auto& l : logits) l *= inv;  // -inf stays -inf
+  allowed_log_probs(h.grammar, logits);
+}
+
 }  // namespace
 
 decoded_program decode_program(const model::seq2seq& net, std::span<const std::int32_t> source,
                                int n_slots, int n_counts, const decode_options& o) {
-  if (source.empty()) throw std::invalid_argument("decode_program: empty source");
+  const ensemble_member one{&net, source};
+  return decode_program(std::span(&one, 1), n_slots, n_counts, o);
+}
+
+decoded_program decode_program(std::span<const ensemble_member> members, int n_slots,
+                               int n_counts, const decode_options& o) {
+  if (members.empty()) throw std::invalid_argument("decode_program: no network");
   if (o.max_length < 2) throw std::invalid_argument("decode_program: max_length < 2");
-  const int V = net.config().vocab_out;
-  std::vector<float> logits(static_cast<std::size_t>(V));
-  hypothesis start{{}, program_grammar(n_slots, n_counts, o.max_length), {}, 0, program_bos};
-  auto src = net.encode(source, start.state);
+  const int V = members[0].net->config().vocab_out;
+  for (const auto& m : members) {
+    if (m.source.empty()) throw std::invalid_argument("decode_program: empty source");
+    if (m.net->config().vocab_out != V)
+      throw std::invalid_argument("decode_program: members differ in program vocabulary");
+  }
+  std::vector<float> logits(static_cast<std::size_t>(V)), scratch(static_cast<std::size_t>(V));
+  hypothesis start{std::vector<model::decoder_state>(members.size()),
+                   program_grammar(n_slots, n_counts, o.max_length), {}, 0, program_bos};
+  std::vector<model::encoded_source> srcs;
+  srcs.reserve(members.size());
+  for (std::size_t m = 0; m < members.size(); ++m)
+    srcs.push_back(members[m].net->encode(members[m].source, start.states[m]));
 
   if (o.beam <= 1) {
     hypothesis& h = start;
     while (true) {
-      net.step(src, h.state, h.last, logits);
-      allowed_log_probs(h.grammar, logits);
+      next_log_probs(members, srcs, h, logits, scratch);
       auto best = static_cast<std::int32_t>(std::max_element(logits.begin(), logits.end()) - logits.begin());
       h.grammar.push(best);
       h.log_prob += logits[static_cast<std::size_t>(best)];
@@ -73,8 +108,7 @@ decoded_program decode_program(const model::seq2seq& net, std::span<const std::i
     std::vector<cand> cands;
     for (std::size_t i = 0; i < alive.size(); ++i) {
       auto& h = alive[i];
-      net.step(src, h.state, h.last, logits);
-      allowed_log_probs(h.grammar, logits);
+      next_log_probs(members, srcs, h, logits, scratch);
       for (int t = 0; t < V; ++t)
         if (std::isfinite(logits[static_cast<std::size_t>(t)]))
           cands.push_back({i, t, h.log_prob + logits[static_cast<std::size_t>(t)]});

@@ -38,20 +38,84 @@ vocabulary source_vocab(const model::weights& w) {
   }
 }
 
+
+// The members of an ensemble file: metadata and tensors under "m{k}." become member k's.
+std::vector<std::shared_ptr<const model::weights>> split_members(std::shared_ptr<const model::weights> w) {
+  std::vector<std::shared_ptr<const model::weights>> out;
+  auto it = w->meta.find("ensemble");
+  if (it == w->meta.end()) {
+    out.push_back(std::move(w));
+    return out;
+  }
+  const int k = w->meta_int("ensemble");
+  if (k < 1 || k > 64) throw error(error::kind::model, "weights: bad ensemble size");
+  std::vector<model::weights> parts(static_cast<std::size_t>(k));
+  auto member_of = [&](const std::string& name, std::string& rest) -> int {
+    if (name.size() < 3 || name[0] != 'm') return -1;
+    auto dot = name.find('.');
+    if (dot == std::string::npos || dot == 1) return -1;
+    int m = 0;
+    for (std::size_t i = 1; i < dot; ++i) {
+      if (name[i] < '0' || name[i] > '9') return -1;
+      m = m * 10 + (name[i] - '0');
+    }
+    if (m >= k) return -1;
+    rest = name.substr(dot + 1);
+    return m;
+  };
+  std::string rest;
+  for (const auto& [key, value] : w->meta)
+    if (int m = member_of(key, rest); m >= 0) parts[static_cast<std::size_t>(m)].meta[rest] = value;
+  for (const auto& [name, t] : w->tensors) {
+    int m = member_of(name, rest);
+    if (m < 0) throw error(error::kind::model, "weights: ensemble tensor " + name + " names no member");
+    parts[static_cast<std::size_t>(m)].tensors[rest] = t;
+  }
+  for (auto& p : parts) out.push_back(std::make_shared<const model::weights>(std::move(p)));
+  return out;
+}
+
 }  // namespace
 
-lifted_translator::lifted_translator(std::shared_ptr<const model::weights> w)
-    : w_(std::move(w)), net_(w_), vocab_(source_vocab(*w_)) {}
+lifted_translator::member::member(std::shared_ptr<const model::weights> weights)
+    : w(std::move(weights)), net(w), vocab(source_vocab(*w)) {
+  if (auto it = w->meta.find("oov_map"); it != w->meta.end()) {
+    for (const auto& l : lines(it->second)) {
+      auto tab = l.find('\t');
+      if (tab == std::string::npos) throw error(error::kind::model, "weights: bad oov_map line");
+      auto id = vocab.exact_id(l.substr(tab + 1));
+      if (id < 0) throw error(error::kind::model, "weights: oov_map names an unknown word");
+      oov.emplace(l.substr(0, tab), id);
+    }
+  }
+}
+
+std::int32_t lifted_translator::member::source_id(const std::string& token) const {
+  auto id = vocab.id(token);
+  if (id == vocabulary::unk_id && !oov.empty()) {
+    if (auto it = oov.find(token); it != oov.end()) return it->second;
+  }
+  return id;
+}
+
+lifted_translator::lifted_translator(std::shared_ptr<const model::weights> w) {
+  for (auto& part : split_members(std::move(w))) members_.emplace_back(std::move(part));
+}
 
 lifted_translation lifted_translator::translate(std::string_view command,
                                                 const decode_options& options) const {
   auto cmd = tokenize_lifted(command);
   if (cmd.tokens.size() > 1024) report_limit_error("lifted command longer than 1024 tokens");
-  std::vector<std::int32_t> ids;
-  ids.reserve(cmd.tokens.size() + 1);
-  for (const auto& t : cmd.tokens) ids.push_back(vocab_.id(t));
-  if (ids.empty()) ids.push_back(vocabulary::unk_id);
-  auto dec = decode_program(net_, ids, static_cast<int>(cmd.letters.size()),
+  std::vector<std::vector<std::int32_t>> ids(members_.size());
+  std::vector<ensemble_member> nets;
+  nets.reserve(members_.size());
+  for (std::size_t m = 0; m < members_.size(); ++m) {
+    ids[m].reserve(cmd.tokens.size() + 1);
+    for (const auto& t : cmd.tokens) ids[m].push_back(members_[m].source_id(t));
+    if (ids[m].empty()) ids[m].push_back(vocabulary::unk_id);
+    nets.push_back({&members_[m].net, ids[m]});
+  }
+  auto dec = decode_program(nets, static_cast<int>(cmd.letters.size()),
                             static_cast<int>(cmd.counts.size()), options);
   lifted_translation r;
   auto toks = program_tokens();

@@ -48,6 +48,45 @@ TEST(LiftedTranslator, BatchMatchesOneByOne) {
   }
 }
 
+// An ensemble file (members under m0., m1., ...) of one network twice decodes like the network.
+TEST(LiftedTranslator, EnsembleOfTwinsDecodesLikeOneMember) {
+  const auto& one = shipped().weights();  // the first member if the shipped file is an ensemble
+  auto single = std::make_shared<model::weights>(one);
+  auto twins = std::make_shared<model::weights>();
+  for (int m = 0; m < 2; ++m) {
+    const std::string pre = "m" + std::to_string(m) + ".";
+    for (const auto& [k, v] : one.meta) twins->meta[pre + k] = v;
+    for (const auto& [k, t] : one.tensors) twins->tensors[pre + k] = t;
+  }
+  twins->meta["ensemble"] = "2";
+  twins->meta["model"] = "lifted_translator";
+  const lifted_translator a(single), b(twins);
+  EXPECT_EQ(a.ensemble_size(), 1u);
+  EXPECT_EQ(b.ensemble_size(), 2u);
+  for (const char* cmd : {"visit a then b", "never go to c but keep visiting d",
+                          "go to a at least 3 times", "patrol a b and c"}) {
+    for (int beam : {1, 3}) {
+      auto x = a.translate(cmd, {.beam = beam});
+      auto y = b.translate(cmd, {.beam = beam});
+      EXPECT_EQ(x.ltl, y.ltl) << cmd;
+      EXPECT_NEAR(x.log_prob, y.log_prob, 1e-3) << cmd;
+    }
+  }
+  auto bad = std::make_shared<model::weights>(*twins);
+  bad->tensors["m7.out.weight"] = bad->tensors.begin()->second;
+  EXPECT_THROW(lifted_translator{bad}, error);
+}
+
+// The baked-in map of unknown words (metadata oov_map) reads a word as its mapped known word.
+TEST(LiftedTranslator, OovMapReadsUnknownWordsAsKnownOnes) {
+  auto w = std::make_shared<model::weights>(shipped().weights());
+  w->meta["oov_map"] = "zqxwv\tnever\n";
+  const lifted_translator mapped(w);
+  EXPECT_EQ(mapped.translate_lifted("zqxwv go to a"), mapped.translate_lifted("never go to a"));
+  w->meta["oov_map"] = "zqxwv\tnotawordweknow\n";
+  EXPECT_THROW(lifted_translator{w}, error);
+}
+
 TEST(LiftedTranslator, RejectsFilesThatAreNotModels) {
   try {
     load_lifted_translator(std::string(L2L_TEST_DATA) + "/tiny_model/tiny.l2lw");

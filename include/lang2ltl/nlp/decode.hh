@@ -32,4 +32,17 @@ struct decoded_program {
 decoded_program decode_program(const model::seq2seq& net, std::span<const std::int32_t> source,
                                int n_slots, int n_counts, const decode_options& options = {});
 
+/// One member of an ensemble: a network and the source ids in its own vocabulary.
+struct ensemble_member {
+  const model::seq2seq* net = nullptr;
+  std::span<const std::int32_t> source;
+};
+
+/// Decodes with an ensemble: at every step the members' grammar-renormalized log-probabilities
+/// are averaged (a product of experts) and renormalized over the allowed tokens. With one
+/// member this is `decode_program` above. All members must share the program vocabulary.
+/// \pre `members` is not empty; every source is not empty; `options.max_length` >= 2.
+decoded_program decode_program(std::span<const ensemble_member> members, int n_slots,
+                               int n_counts, const decode_options& options = {});
+
 }  // namespace lang2ltl::nlp

@@ -10,6 +10,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "lang2ltl/model/seq2seq.hh"
@@ -43,13 +44,26 @@ class lifted_translator {
                                                   unsigned threads = 0,
                                                   const decode_options& options = {}) const;
 
-  const model::weights& weights() const noexcept { return *w_; }
-  const vocabulary& source_vocabulary() const noexcept { return vocab_; }
+  /// The (first member's) weights and source vocabulary.
+  const model::weights& weights() const noexcept { return *members_.front().w; }
+  const vocabulary& source_vocabulary() const noexcept { return members_.front().vocab; }
+  /// Networks averaged at every decoding step (1 unless the file is an ensemble, metadata
+  /// `ensemble` = K and members under `m0.` ... `m{K-1}.`; docs/formats/weights.md).
+  std::size_t ensemble_size() const noexcept { return members_.size(); }
 
  private:
-  std::shared_ptr<const model::weights> w_;
-  model::seq2seq net_;
-  vocabulary vocab_;
+  struct member {
+    std::shared_ptr<const model::weights> w;
+    model::seq2seq net;
+    vocabulary vocab;
+    /// Unknown word -> id of its nearest known word (metadata `oov_map`, optional; see
+    /// training/oov_map.hh). Consulted only when the vocabulary's own fallback gives <unk>.
+    std::unordered_map<std::string, std::int32_t> oov;
+
+    explicit member(std::shared_ptr<const model::weights> weights);
+    std::int32_t source_id(const std::string& token) const;
+  };
+  std::vector<member> members_;
 };
 
 /// Reads a model file (docs/formats/weights.md) and builds the translator. Throws
