@@ -76,7 +76,8 @@ decoded_program decode_program(std::span<const ensemble_member> members, int n_s
   }
   std::vector<float> logits(static_cast<std::size_t>(V)), scratch(static_cast<std::size_t>(V));
   hypothesis start{std::vector<model::decoder_state>(members.size()),
-                   program_grammar(n_slots, n_counts, o.max_length), {}, 0, program_bos};
+                   program_grammar(n_slots, n_counts, o.max_length, o.cover_slots), {}, 0,
+                   program_bos};
   std::vector<model::encoded_source> srcs;
   srcs.reserve(members.size());
   for (std::size_t m = 0; m < members.size(); ++m)

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <map>
 #include <stdexcept>
 
@@ -206,11 +207,14 @@ std::string expand_pattern(std::string_view pattern, std::span<const std::string
 
 // ---- grammar ---------------------------------------------------------------------------------
 
-program_grammar::program_grammar(int n_slots, int n_counts, int max_length)
+program_grammar::program_grammar(int n_slots, int n_counts, int max_length, bool cover_slots)
     : n_slots_(std::clamp(n_slots, 1, max_slots)),
       n_counts_(std::clamp(n_counts, 0, max_counts)),
-      max_length_(max_length) {
+      max_length_(max_length),
+      cover_slots_(cover_slots) {
   stack_.push_back({need::expr});
+  // too many slots for the length bound: constrain types only
+  if (cover_slots_ && !can_cover_unused_slots()) cover_slots_ = false;
 }
 
 int program_grammar::min_completion(const std::vector<frame>& st) const {
@@ -220,6 +224,36 @@ int program_grammar::min_completion(const std::vector<frame>& st) const {
 }
 
 bool program_grammar::allows(std::int32_t tok) const {
+  if (!allowed_by_types(tok)) return false;
+  if (!cover_slots_ || tok == program_eos) return true;
+  program_grammar next = *this;
+  next.advance(tok);
+  return next.can_cover_unused_slots();
+}
+
+// Whether the slots the program has not used yet can still all be placed: each pending slot,
+// expression or missing list place takes one at no extra length; beyond those, an open list
+// takes one more per token, an open expression one more per two (`& @i ...`) or all of them
+// for two more (a list macro in its place).
+bool program_grammar::can_cover_unused_slots() const {
+  const int unused = n_slots_ - std::popcount(used_slots_);
+  if (unused <= 0) return true;
+  int free = 0;
+  bool open_list = false, open_expr = false;
+  for (const auto& f : stack_) {
+    if (f.what == need::slot) ++free;
+    if (f.what == need::expr) ++free, open_expr = true;
+    if (f.what == need::list) free += std::max(0, f.min - f.have), open_list = true;
+  }
+  if (unused <= free) return true;
+  const int extra = unused - free;
+  if (!open_list && !open_expr) return false;
+  // an open expression can also become a list macro: `visit`, its places, `;`
+  const int cost = open_list ? extra : std::min(2 * extra, extra + 2);
+  return length_ + min_completion(stack_) + cost <= max_length_;
+}
+
+bool program_grammar::allowed_by_types(std::int32_t tok) const {
   if (finished_) return false;
   if (stack_.empty()) return tok == program_eos;
   const auto& t = table();
@@ -252,12 +286,18 @@ bool program_grammar::allows(std::int32_t tok) const {
 
 void program_grammar::push(std::int32_t tok) {
   if (!allows(tok)) throw std::invalid_argument("program_grammar: token not allowed");
+  advance(tok);
+}
+
+void program_grammar::advance(std::int32_t tok) {
   ++length_;
   if (stack_.empty()) {
     finished_ = true;
     return;
   }
   const auto& t = table();
+  if (tok >= t.first_slot && tok < t.first_slot + max_slots)
+    used_slots_ |= std::uint32_t{1} << (tok - t.first_slot);
   frame top = stack_.back();
   stack_.pop_back();
   switch (top.what) {

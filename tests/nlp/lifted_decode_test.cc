@@ -1,10 +1,13 @@
 // SPDX-License-Identifier: MIT
 // Type-constrained decoding: even a random network only produces complete programs that expand
-// to formulas the LTL parser reads; beam search never scores below greedy.
+// to formulas the LTL parser reads and that use every slot the command offers; beam search
+// never scores below greedy.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <memory>
 #include <random>
+#include <set>
 
 #include "lang2ltl/ltl/parse.hh"
 #include "lang2ltl/model/seq2seq.hh"
@@ -24,7 +27,7 @@ TEST(LiftedDecode, RandomNetworkGivesOnlyWellFormedPrograms) {
   model::seq2seq net(tiny());
   std::mt19937 rng(3);
   auto toks = program_tokens();
-  for (int trial = 0; trial < 60; ++trial) {
+  for (int trial = 0; trial < 200; ++trial) {
     std::vector<std::int32_t> src(1 + rng() % 12);
     for (auto& t : src) t = static_cast<std::int32_t>(2 + rng() % 18);
     int n_slots = 1 + static_cast<int>(rng() % 5), n_counts = static_cast<int>(rng() % 3);
@@ -40,7 +43,25 @@ TEST(LiftedDecode, RandomNetworkGivesOnlyWellFormedPrograms) {
     ASSERT_TRUE(f.ok()) << f.message();
     auto parsed = ltl::parse_lbt(f.value);
     EXPECT_TRUE(parsed.ok()) << f.value;
+    // every slot is used whenever the length bound can hold them all (`visit @0 .. ;`)
+    if (o.max_length >= n_slots + 2) {
+      for (int i = 0; i < n_slots; ++i)
+        EXPECT_NE(std::find(prog.begin(), prog.end(), "@" + std::to_string(i)), prog.end())
+            << "@" << i << " unused in " << f.value;
+    }
   }
+}
+
+TEST(LiftedDecode, CoverageGivesWayWhenTheLengthBoundCannotHoldEverySlot) {
+  model::seq2seq net(tiny());
+  std::vector<std::int32_t> src{2, 5, 7};
+  auto d = decode_program(net, src, 16, 0, {.beam = 2, .max_length = 6});
+  EXPECT_LE(d.tokens.size(), 6u);
+  auto all = decode_program(net, src, 16, 0, {.beam = 1, .max_length = 96});
+  std::set<std::int32_t> slots;
+  for (auto t : all.tokens)
+    if (program_tokens()[static_cast<std::size_t>(t)][0] == '@') slots.insert(t);
+  EXPECT_EQ(slots.size(), 16u);
 }
 
 TEST(LiftedDecode, BeamScoresAtLeastGreedy) {

@@ -108,6 +108,32 @@ TEST(Program, CountsComeFromTheCommand) {
   EXPECT_EQ(f.value, expand_pattern("lower_restricted_avoidance", b, 12));
 }
 
+TEST(Program, CoverageAdmitsOnlyProgramsUsingEverySlot) {
+  program_grammar g(3, 0, 96, /*cover_slots=*/true);
+  g.push(program_token_id("visit"));
+  g.push(program_token_id("@0"));
+  EXPECT_FALSE(g.allows(program_token_id(";")));  // @1 and @2 would be left out
+  g.push(program_token_id("@2"));
+  EXPECT_FALSE(g.allows(program_token_id(";")));
+  EXPECT_TRUE(g.allows(program_token_id("@0")));  // a repeat is fine: the list can grow
+  g.push(program_token_id("@1"));
+  EXPECT_TRUE(g.allows(program_token_id(";")));
+  // a pair macro takes exactly two places: with three slots only a composition can hold them
+  program_grammar p(3, 0, 96, true);
+  EXPECT_FALSE(p.allows(program_token_id("prompt_reaction")));
+  p.push(program_token_id("&"));
+  p.push(program_token_id("prompt_reaction"));
+  p.push(program_token_id("@0"));
+  p.push(program_token_id("@1"));
+  EXPECT_FALSE(p.allows(program_token_id("@0")));  // the last expression must bring @2
+  EXPECT_TRUE(p.allows(program_token_id("@2")));
+  EXPECT_TRUE(p.allows(program_token_id("F")));
+  // without coverage the same prefix may end with a used slot
+  program_grammar q(3, 0, 96);
+  for (auto t : {"&", "prompt_reaction", "@0", "@1"}) q.push(program_token_id(t));
+  EXPECT_TRUE(q.allows(program_token_id("@0")));
+}
+
 TEST(Program, GrammarOnlyAdmitsCompletePrograms) {
   program_grammar g(2, 0, 8);
   EXPECT_FALSE(g.allows(program_eos));

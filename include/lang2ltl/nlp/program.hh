@@ -40,12 +40,16 @@ std::string expand_pattern(std::string_view pattern, std::span<const std::string
                            int count = 0);
 
 /// The type-constraining automaton: which program token may come next so that the program can
-/// still be completed within `max_length` tokens (which also bounds its depth).
+/// still be completed within `max_length` tokens (which also bounds its depth). With
+/// `cover_slots`, a program must also use every slot the command offers: every placeholder a
+/// command mentions names a place its formula constrains (true of every row of the human
+/// dataset), so a token after which some offered slot could no longer fit is not allowed
+/// (unless `max_length` cannot hold them all, when only types are constrained).
 class program_grammar {
  public:
   /// `n_slots` / `n_counts`: the slot and count tokens the command offers (a command without
   /// placeholders still offers @0).
-  program_grammar(int n_slots, int n_counts, int max_length = 96);
+  program_grammar(int n_slots, int n_counts, int max_length = 96, bool cover_slots = false);
 
   bool allows(std::int32_t token) const;
   /// Appends an allowed token; throws std::invalid_argument for a token `allows` rejects.
@@ -62,10 +66,15 @@ class program_grammar {
     int min = 0;   // least places (list)
   };
   int min_completion(const std::vector<frame>& st) const;
+  bool allowed_by_types(std::int32_t token) const;
+  void advance(std::int32_t token);
+  bool can_cover_unused_slots() const;
 
   std::vector<frame> stack_;
   int n_slots_, n_counts_, max_length_, length_ = 0;
   bool finished_ = false;
+  bool cover_slots_ = false;
+  std::uint32_t used_slots_ = 0;  ///< bit i: @i occurs in the program so far
 };
 
 /// Expands a complete program (token strings, without <s> / </s>) to LBT, slot @i becoming
