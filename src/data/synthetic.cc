@@ -568,6 +568,22 @@ const connector k_connectors[] = {
     {"A . in addition , either B or C", 3, 'm'},
 };
 
+// How often a pattern is drawn as a part of a composition, relative to the others: robot tasks
+// are mostly goals (visit, sequence, patrol, ordered visit) joined with avoidances, so those
+// come three or two times as often as the rest; conjunctions three times as often as choices.
+int composition_weight(pattern p) {
+  switch (p) {
+    case pattern::visit:
+    case pattern::sequenced_visit:
+    case pattern::global_avoidance: return 3;
+    case pattern::patrolling:
+    case pattern::ordered_visit: return 2;
+    default: return 1;
+  }
+}
+
+int connector_weight(const connector& c) { return c.op == '&' ? 3 : 1; }
+
 bool is_restrictive(pattern p) {
   return p == pattern::global_avoidance || p == pattern::past_avoidance ||
          p == pattern::future_avoidance || p == pattern::upper_restricted_avoidance;
@@ -1094,8 +1110,18 @@ struct synthesizer::impl {
     for (const auto& c : k_connectors) {
       if (c.parts == parts) conns.push_back(&c);
     }
+    int conn_total = 0;
+    for (const auto* c : conns) conn_total += connector_weight(*c);
     for (int attempt = 0; attempt < 100; ++attempt) {
-      const connector& c = *conns[pick(rng, conns.size())];
+      const connector* cp = conns.back();
+      for (int r = static_cast<int>(pick(rng, static_cast<std::size_t>(conn_total)));
+           const auto* x : conns) {
+        if ((r -= connector_weight(*x)) < 0) {
+          cp = x;
+          break;
+        }
+      }
+      const connector& c = *cp;
       std::vector<pattern> chosen;
       std::vector<pattern> candidates = patterns;
       for (int i = 0; i < parts && !candidates.empty(); ++i) {
@@ -1108,7 +1134,15 @@ struct synthesizer::impl {
           ok.push_back(p);
         }
         if (ok.empty()) break;
-        const pattern p = ok[pick(rng, ok.size())];
+        int total = 0;
+        for (pattern q : ok) total += composition_weight(q);
+        pattern p = ok.back();
+        for (int r = static_cast<int>(pick(rng, static_cast<std::size_t>(total))); pattern q : ok) {
+          if ((r -= composition_weight(q)) < 0) {
+            p = q;
+            break;
+          }
+        }
         chosen.push_back(p);
         candidates.erase(std::find(candidates.begin(), candidates.end(), p));
       }
