@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "lang2ltl/model/weights.hh"
 
+#include <algorithm>
 #include <bit>
 #include <cstring>
 #include <fstream>
@@ -151,12 +152,15 @@ std::string serialize_weights(const weights& w) {
 }
 
 weights load_weights(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) throw error(error::kind::io, "cannot open model file '" + path + "'");
-  std::ostringstream s;
-  s << in.rdbuf();
+  const auto size = static_cast<std::streamoff>(in.tellg());
+  std::string bytes(static_cast<std::size_t>(std::max<std::streamoff>(size, 0)), '\0');
+  in.seekg(0);
+  if (!in.read(bytes.data(), static_cast<std::streamsize>(bytes.size())))
+    throw error(error::kind::io, "cannot read model file '" + path + "'");
   try {
-    return parse_weights(s.str());
+    return parse_weights(bytes);
   } catch (const error& e) {
     throw error(e.which(), path + ": " + e.what());
   }

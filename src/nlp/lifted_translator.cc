@@ -39,15 +39,16 @@ vocabulary source_vocab(const model::weights& w) {
 }
 
 
-// The members of an ensemble file: metadata and tensors under "m{k}." become member k's.
-std::vector<std::shared_ptr<const model::weights>> split_members(std::shared_ptr<const model::weights> w) {
+// The members of an ensemble file: metadata and tensors under "m{k}." become member k's
+// (moved out of `w`).
+std::vector<std::shared_ptr<const model::weights>> split_members(model::weights&& w) {
   std::vector<std::shared_ptr<const model::weights>> out;
-  auto it = w->meta.find("ensemble");
-  if (it == w->meta.end()) {
-    out.push_back(std::move(w));
+  auto it = w.meta.find("ensemble");
+  if (it == w.meta.end()) {
+    out.push_back(std::make_shared<const model::weights>(std::move(w)));
     return out;
   }
-  const int k = w->meta_int("ensemble");
+  const int k = w.meta_int("ensemble");
   if (k < 1 || k > 64) throw error(error::kind::model, "weights: bad ensemble size");
   std::vector<model::weights> parts(static_cast<std::size_t>(k));
   auto member_of = [&](const std::string& name, std::string& rest) -> int {
@@ -64,15 +65,21 @@ std::vector<std::shared_ptr<const model::weights>> split_members(std::shared_ptr
     return m;
   };
   std::string rest;
-  for (const auto& [key, value] : w->meta)
-    if (int m = member_of(key, rest); m >= 0) parts[static_cast<std::size_t>(m)].meta[rest] = value;
-  for (const auto& [name, t] : w->tensors) {
+  for (auto& [key, value] : w.meta)
+    if (int m = member_of(key, rest); m >= 0)
+      parts[static_cast<std::size_t>(m)].meta[rest] = std::move(value);
+  for (auto& [name, t] : w.tensors) {
     int m = member_of(name, rest);
     if (m < 0) throw error(error::kind::model, "weights: ensemble tensor " + name + " names no member");
-    parts[static_cast<std::size_t>(m)].tensors[rest] = t;
+    parts[static_cast<std::size_t>(m)].tensors[rest] = std::move(t);
   }
   for (auto& p : parts) out.push_back(std::make_shared<const model::weights>(std::move(p)));
   return out;
+}
+
+std::vector<std::shared_ptr<const model::weights>> split_members(std::shared_ptr<const model::weights> w) {
+  if (w->meta.find("ensemble") == w->meta.end()) return {std::move(w)};
+  return split_members(model::weights(*w));
 }
 
 }  // namespace
@@ -99,6 +106,10 @@ std::int32_t lifted_translator::member::source_id(const std::string& token) cons
 }
 
 lifted_translator::lifted_translator(std::shared_ptr<const model::weights> w) {
+  for (auto& part : split_members(std::move(w))) members_.emplace_back(std::move(part));
+}
+
+lifted_translator::lifted_translator(model::weights&& w) {
   for (auto& part : split_members(std::move(w))) members_.emplace_back(std::move(part));
 }
 
@@ -154,7 +165,7 @@ std::vector<lifted_translation> lifted_translator::translate_batch(
 }
 
 lifted_translator load_lifted_translator(const std::string& path) {
-  return lifted_translator(std::make_shared<const model::weights>(model::load_weights(path)));
+  return lifted_translator(model::load_weights(path));
 }
 
 }  // namespace lang2ltl::nlp

@@ -32,6 +32,9 @@ class lifted_translator {
   /// Checks that `w` is a lifted-translator model (metadata, vocabularies, tensor shapes);
   /// throws error{kind::model} otherwise.
   explicit lifted_translator(std::shared_ptr<const model::weights> w);
+  /// The same from weights the translator may take apart (an ensemble's members keep the
+  /// tensors instead of copying them).
+  explicit lifted_translator(model::weights&& w);
 
   lifted_translation translate(std::string_view command, const decode_options& options = {}) const;
 
