@@ -1159,7 +1159,12 @@ struct synthesizer::impl {
           failed = true;
           break;
         }
-        const auto letters = draw_letters(k, pool, rng);
+        auto letters = draw_letters(k, pool, rng);
+        // a later part may be about a place an earlier part names ("go to a , and whenever
+        // you visit a , go to b right after")
+        if (i > 0 && !props.empty() && chance(rng, 0.3)) {
+          letters[pick(rng, letters.size())] = props[pick(rng, props.size())];
+        }
         const bool last = i + 1 == parts;
         tag want_tag = tag::imp;
         rendered r;
@@ -1176,8 +1181,8 @@ struct synthesizer::impl {
         bodies.push_back(std::move(r.tokens));
         formulas.push_back(lbt_of(p, n, letters));
         type_names.emplace_back(ltl::pattern_name(p));
-        const auto pp = props_of(p, n, letters);
-        props.insert(props.end(), pp.begin(), pp.end());
+        for (const auto& q : props_of(p, n, letters))
+          if (std::find(props.begin(), props.end(), q) == props.end()) props.push_back(q);
       }
       if (failed) continue;
       // Assemble the text.
