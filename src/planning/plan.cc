@@ -10,6 +10,7 @@
 #include "lang2ltl/automata/emptiness.hh"
 #include "lang2ltl/core/error.hh"
 #include "lang2ltl/ltl/print.hh"
+#include "lang2ltl/ltl/substitute.hh"
 
 namespace lang2ltl::planning {
 namespace {
@@ -17,17 +18,11 @@ namespace {
 using ltl::formula;
 using ltl::op;
 
-formula substitute_false(formula f, const std::set<std::string>& names,
-                         std::unordered_map<std::uint32_t, formula>& memo) {
-  if (f.is_ap()) return names.count(f.ap_name()) ? formula::ff() : f;
-  if (f.num_children() == 0) return f;
-  if (auto it = memo.find(f.id()); it != memo.end()) return it->second;
-  std::vector<formula> kids;
-  kids.reserve(f.num_children());
-  for (auto c : f.children()) kids.push_back(substitute_false(c, names, memo));
-  formula out = formula::make(f.kind(), std::move(kids));
-  memo.emplace(f.id(), out);
-  return out;
+// `f` with every proposition in `names` replaced by false.
+formula substitute_false(formula f, const std::set<std::string>& names) {
+  std::unordered_map<std::string, formula> by_name;
+  for (const auto& n : names) by_name.emplace(n, formula::ff());
+  return ltl::substitute(f, by_name);
 }
 
 std::vector<formula> conjuncts_of(formula f) {
@@ -307,15 +302,13 @@ plan_result plan(const maps::semantic_map& m, ltl::formula f, const plan_options
 
   // (b) It needs a proposition that labels no node.
   if (!missing.empty()) {
-    std::unordered_map<std::uint32_t, formula> memo;
-    if (unsat_formula(substitute_false(f, missing, memo))) {
+    if (unsat_formula(substitute_false(f, missing))) {
       res.why = plan_result::cause::missing_proposition;
       std::vector<std::string> names;
       for (const auto& p : missing) names.push_back(describe_missing(p));
       auto [idx, complete] = smallest_failing_subset(
           parts.size(), options.max_conflict_checks, [&](const std::vector<std::size_t>& s) {
-            std::unordered_map<std::uint32_t, formula> memo2;
-            return unsat_formula(substitute_false(conjunction(parts, s), missing, memo2));
+            return unsat_formula(substitute_false(conjunction(parts, s), missing));
           });
       res.conflict = complete ? pick(idx) : std::vector<formula>{f};
       res.conflict_minimal = complete;
