@@ -30,19 +30,28 @@
 
 namespace {
 
-// Exact-match accuracy (a lower bound of equivalence accuracy) of a model on a split's test rows.
-int score(const std::string& data_dir, const std::string& model, const std::string& split, int beam) {
+// The test rows of a split (DATA/lang2ltl_lifted/splits/SPLIT.test.tsv.gz).
+std::vector<lang2ltl::data::split_row> test_rows(const std::string& data_dir, const std::string& split) {
   using namespace lang2ltl;
-  std::ifstream in(data_dir + "/lang2ltl_lifted/splits/" + split + ".test.tsv.gz", std::ios::binary);
+  const std::string path = data_dir + "/lang2ltl_lifted/splits/" + split + ".test.tsv.gz";
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + path);
   std::ostringstream s;
   s << in.rdbuf();
   auto rows = data::parse_split_tsv(data::gunzip(s.str()));
-  if (!rows.ok()) throw std::runtime_error(rows.message());
+  if (!rows.ok()) throw std::runtime_error(path + ": " + rows.message());
+  return std::move(rows.value);
+}
+
+// Exact-match accuracy (a lower bound of equivalence accuracy) of a model on a split's test rows.
+int score(const std::string& data_dir, const std::string& model, const std::string& split, int beam) {
+  using namespace lang2ltl;
+  const auto rows = test_rows(data_dir, split);
   auto tr = nlp::load_lifted_translator(model);
   std::unordered_map<std::string, std::string> memo;
   std::map<std::string, std::pair<int, int>> by_pattern;
   int ok = 0, paper = 0;
-  for (const auto& r : rows.value) {
+  for (const auto& r : rows) {
     auto it = memo.find(r.utterance);
     if (it == memo.end()) it = memo.emplace(r.utterance, tr.translate(r.utterance, {.beam = beam}).ltl).first;
     bool good = it->second == r.ltl;
@@ -56,9 +65,9 @@ int score(const std::string& data_dir, const std::string& model, const std::stri
   }
   for (const auto& [k, v] : by_pattern)
     std::cout << k << "\t" << v.first << "/" << v.second << "\n";
-  std::cout << split << ": exact match " << ok << "/" << rows.value.size() << " = "
-            << 100.0 * ok / rows.value.size() << " %  (paper model, equivalence: "
-            << 100.0 * paper / rows.value.size() << " %)\n";
+  std::cout << split << ": exact match " << ok << "/" << rows.size() << " = "
+            << 100.0 * ok / rows.size() << " %  (paper model, equivalence: "
+            << 100.0 * paper / rows.size() << " %)\n";
   return 0;
 }
 
@@ -80,15 +89,11 @@ int eval_splits(const std::string& data_dir, const std::string& model_pattern,
   for (const auto& split : splits) {
     std::string model = model_pattern;
     if (auto at = model.find("{split}"); at != std::string::npos) model.replace(at, 7, split);
-    std::ifstream in(data_dir + "/lang2ltl_lifted/splits/" + split + ".test.tsv.gz", std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    auto rows = data::parse_split_tsv(data::gunzip(s.str()));
-    if (!rows.ok()) throw std::runtime_error(rows.message());
+    const auto rows = test_rows(data_dir, split);
     auto tr = nlp::load_lifted_translator(model);
     std::unordered_map<std::string, std::string> memo;
     tally t;
-    for (const auto& r : rows.value) {
+    for (const auto& r : rows) {
       auto it = memo.find(r.utterance);
       if (it == memo.end())
         it = memo.emplace(r.utterance, tr.translate(r.utterance, {.beam = beam}).ltl).first;

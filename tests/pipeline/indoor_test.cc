@@ -35,6 +35,8 @@
 #include "lang2ltl/pipeline/pipeline.hh"
 #include "lang2ltl/planning/plan.hh"
 
+#include "describe_places.hh"
+
 namespace {
 
 namespace pl = lang2ltl::pipeline;
@@ -122,21 +124,7 @@ std::string lower(std::string s) {
   return s;
 }
 
-std::string describe_places(const pl::translation& t) {
-  std::string out;
-  for (const auto& p : t.places) {
-    char score[32];
-    std::snprintf(score, sizeof score, "%.2f", p.score);
-    out += "    \"" + p.span.text + "\" -> " + p.placeholder + " " + pl::to_string(p.status);
-    if (p.status == pl::place_status::grounded) out += " " + p.landmark + " (" + p.proposition + ")";
-    out += std::string(" score ") + score;
-    if (p.runner_up) out += ", runner-up " + p.runner_up->key;
-    if (!p.span.note.empty()) out += " [" + p.span.note + "]";
-    out += "\n";
-  }
-  if (t.places.empty()) out += "    (no places)\n";
-  return out;
-}
+using lang2ltl::pipeline::testing::describe_places;
 
 std::string plan_summary(const planning::plan_result& r) {
   if (r.ok()) return "plan";

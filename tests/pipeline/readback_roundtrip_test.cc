@@ -24,6 +24,8 @@
 #include "lang2ltl/pipeline/explain.hh"
 #include "lang2ltl/pipeline/pipeline.hh"
 
+#include "describe_places.hh"
+
 namespace {
 
 namespace pl = lang2ltl::pipeline;
@@ -50,18 +52,7 @@ struct map_case {
   std::vector<std::string> landmarks;  ///< the places of a template, in argument order
 };
 
-std::string describe_places(const pl::translation& t) {
-  std::string out;
-  for (const auto& p : t.places) {
-    char score[32];
-    std::snprintf(score, sizeof score, "%.2f", p.score);
-    out += "    \"" + p.span.text + "\" -> " + p.placeholder + " " + pl::to_string(p.status);
-    if (p.status == pl::place_status::grounded) out += " " + p.landmark;
-    out += std::string(" score ") + score + "\n";
-  }
-  if (t.places.empty()) out += "    (no places)\n";
-  return out;
-}
+using lang2ltl::pipeline::testing::describe_places;
 
 int round_trip(const map_case& mc) {
   const pl::prepared_map m = load(mc.file);
