@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include "lang2ltl/core/error.hh"
 #include "lang2ltl/ltl/evaluate.hh"
 
 namespace lang2ltl::automata {
@@ -165,12 +166,47 @@ std::optional<counterexample> language_checker::product_witness(formula f, formu
   return w;
 }
 
+const tgba* language_checker::small_automaton(formula f) {
+  if (auto it = cache_.find(f.id()); it != cache_.end()) return it->second.get();
+  if (too_large_.count(f.id())) return nullptr;
+  translate_options o = options_.translation;
+  if (o.max_states <= options_.first_round_states) return &automaton(f);
+  o.max_states = options_.first_round_states;
+  try {
+    // Within the smaller bound the translation is the one automaton() would make.
+    auto a = std::make_shared<const tgba>(translate(f, o));
+    return cache_.emplace(f.id(), std::move(a)).first->second.get();
+  } catch (const error& e) {
+    if (e.which() != error::kind::limit) throw;
+    too_large_.insert(f.id());
+    return nullptr;
+  }
+}
+
 std::optional<counterexample> language_checker::difference(formula f, formula g) {
   if (f == g) return std::nullopt;
   if (auto w = lasso_filter(f, g)) return w;
-  if (identical(automaton(f), automaton(g))) return std::nullopt;
-  if (auto w = product_witness(f, g, true)) return w;
-  return product_witness(g, f, false);
+  bool f_in_g_done = false, g_in_f_done = false;
+  if (options_.first_round_states > 0) {
+    const tgba* af = small_automaton(f);
+    const tgba* ag = small_automaton(g);
+    if (af && ag && identical(*af, *ag)) return std::nullopt;
+    if (af && small_automaton(formula::Not(g))) {
+      if (auto w = product_witness(f, g, true)) return w;
+      f_in_g_done = true;
+    }
+    if (ag && small_automaton(formula::Not(f))) {
+      if (auto w = product_witness(g, f, false)) return w;
+      g_in_f_done = true;
+    }
+  } else if (identical(automaton(f), automaton(g))) {
+    return std::nullopt;
+  }
+  if (!f_in_g_done) {
+    if (auto w = product_witness(f, g, true)) return w;
+  }
+  if (!g_in_f_done) return product_witness(g, f, false);
+  return std::nullopt;
 }
 
 }  // namespace lang2ltl::automata

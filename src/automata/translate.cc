@@ -132,31 +132,84 @@ bool merge_cubes(const cube& a, const cube& b, cube& out) {
   return true;
 }
 
-void prune(terms& ts, bool subsumption) {
-  // Exact duplicates and single-literal merges first, then subsumption.
+// Terms that may merge: the same obligations and postponed eventualities.
+struct term_key_hash {
+  std::size_t operator()(const term* t) const noexcept {
+    std::size_t h = 0x9e3779b97f4a7c15ull ^ t->postponed;
+    for (formula f : t->next) h = (h ^ f.id()) * 0x100000001b3ull;
+    return h;
+  }
+};
+struct term_key_equal {
+  bool operator()(const term* a, const term* b) const noexcept {
+    return a->postponed == b->postponed && a->next == b->next;
+  }
+};
+
+// Among the terms `group` (indices in order): repeatedly takes the first pair (i, j), i < j,
+// with the same obligations and postponed eventualities whose cubes are equal or differ in
+// one literal's polarity, keeps the merged cube at i and drops j, until no pair merges. Marks
+// the dropped terms dead.
+void merge_group(terms& ts, std::vector<std::size_t>& group, std::vector<bool>& dead) {
+  const term_key_equal same_key;
   bool changed = true;
   while (changed) {
     changed = false;
-    for (std::size_t i = 0; i < ts.size() && !changed; ++i) {
-      for (std::size_t j = i + 1; j < ts.size(); ++j) {
-        if (ts[i].postponed != ts[j].postponed || ts[i].next != ts[j].next) continue;
+    for (std::size_t x = 0; x < group.size() && !changed; ++x) {
+      for (std::size_t y = x + 1; y < group.size(); ++y) {
+        term& a = ts[group[x]];
+        const term& b = ts[group[y]];
+        if (!same_key(&a, &b)) continue;
         cube m;
-        if (ts[i].c == ts[j].c) {
-          ts.erase(ts.begin() + static_cast<std::ptrdiff_t>(j));
-          changed = true;
-          break;
-        }
-        if (merge_cubes(ts[i].c, ts[j].c, m)) {
-          ts[i].c = m;
-          ts.erase(ts.begin() + static_cast<std::ptrdiff_t>(j));
+        if (a.c == b.c || merge_cubes(a.c, b.c, m)) {
+          if (!(a.c == b.c)) a.c = m;
+          dead[group[y]] = true;
+          group.erase(group.begin() + static_cast<std::ptrdiff_t>(y));
           changed = true;
           break;
         }
       }
     }
   }
-  if (!subsumption || ts.size() < 2) return;
+}
+
+// Removes the terms marked dead, keeping the others in order.
+void erase_dead(terms& ts, const std::vector<bool>& dead) {
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < ts.size(); ++i) {
+    if (dead[i]) continue;
+    if (i != k) ts[k] = std::move(ts[i]);
+    ++k;
+  }
+  ts.resize(k);
+}
+
+void prune(terms& ts, bool subsumption) {
+  // Exact duplicates and single-literal merges first (only terms with the same obligations
+  // and postponed eventualities merge, so many terms are split into such groups, each merged
+  // on its own: the same result as one scan, without its cubic cost), then subsumption.
   std::vector<bool> dead(ts.size(), false);
+  if (ts.size() >= 2 && ts.size() <= 32) {
+    // Few terms: one scan over all of them is cheaper than grouping.
+    std::vector<std::size_t> all(ts.size());
+    for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+    merge_group(ts, all, dead);
+  } else if (ts.size() > 32) {
+    std::unordered_map<const term*, std::size_t, term_key_hash, term_key_equal> group_of;
+    std::vector<std::vector<std::size_t>> groups;
+    group_of.reserve(ts.size());
+    for (std::size_t i = 0; i < ts.size(); ++i) {
+      auto [it, inserted] = group_of.try_emplace(&ts[i], groups.size());
+      if (inserted) groups.emplace_back();
+      groups[it->second].push_back(i);
+    }
+    for (auto& g : groups) {
+      if (g.size() >= 2) merge_group(ts, g, dead);
+    }
+  }
+  erase_dead(ts, dead);
+  if (!subsumption || ts.size() < 2) return;
+  dead.assign(ts.size(), false);
   for (std::size_t i = 0; i < ts.size(); ++i) {
     for (std::size_t j = 0; j < ts.size(); ++j) {
       if (i == j || dead[j]) continue;
@@ -168,13 +221,7 @@ void prune(terms& ts, bool subsumption) {
       }
     }
   }
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < ts.size(); ++i) {
-    if (dead[i]) continue;
-    if (i != k) ts[k] = std::move(ts[i]);
-    ++k;
-  }
-  ts.resize(k);
+  erase_dead(ts, dead);
 }
 
 terms product(const terms& a, const terms& b, bool subsumption) {

@@ -18,8 +18,14 @@ equivalence_oracle::equivalence_oracle() : impl_(std::make_unique<impl>()) {}
 
 equivalence_oracle::~equivalence_oracle() = default;
 
-bool equivalence_oracle::are_equivalent(ltl::formula f, ltl::formula g) {
-  return f == g || impl_->checker.are_equivalent(f, g);
+std::optional<bool> equivalence_oracle::are_equivalent(ltl::formula f, ltl::formula g) {
+  if (f == g) return true;
+  try {
+    return impl_->checker.are_equivalent(f, g);
+  } catch (const error& e) {
+    if (e.which() != error::kind::limit) throw;
+    return std::nullopt;
+  }
 }
 
 }  // namespace lang2ltl::eval::detail

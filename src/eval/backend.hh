@@ -6,6 +6,7 @@
 /// one small interface, so the rest of the harness does not depend on how they are provided.
 
 #include <memory>
+#include <optional>
 #include <string_view>
 
 #include "lang2ltl/core/error.hh"
@@ -24,8 +25,9 @@ class equivalence_oracle {
   equivalence_oracle(const equivalence_oracle&) = delete;
   equivalence_oracle& operator=(const equivalence_oracle&) = delete;
 
-  /// True when f and g have the same language.
-  bool are_equivalent(ltl::formula f, ltl::formula g);
+  /// Whether f and g have the same language; nothing when the check exceeds the checker's
+  /// limits (an automaton too large to build).
+  std::optional<bool> are_equivalent(ltl::formula f, ltl::formula g);
 
  private:
   struct impl;

@@ -11,7 +11,8 @@ namespace lang2ltl::eval {
 
 namespace {
 
-constexpr std::array<error_category, 7> k_categories{error_category::syntax_error,
+constexpr std::array<error_category, 8> k_categories{error_category::syntax_error,
+                                                     error_category::undecided,
                                                      error_category::misclassified_type,
                                                      error_category::incorrect_propositions,
                                                      error_category::incorrect_permutation,
@@ -60,6 +61,8 @@ std::string_view to_string(error_category c) noexcept {
       return "none";
     case error_category::syntax_error:
       return "syntax_error";
+    case error_category::undecided:
+      return "undecided";
     case error_category::misclassified_type:
       return "misclassified_type";
     case error_category::incorrect_propositions:
@@ -82,6 +85,8 @@ std::string_view display_name(error_category c) noexcept {
       return "correct";
     case error_category::syntax_error:
       return "syntax error";
+    case error_category::undecided:
+      return "equivalence undecided (checker limit)";
     case error_category::misclassified_type:
       return "misclassified formula type";
     case error_category::incorrect_propositions:
@@ -110,6 +115,8 @@ error_category error_classifier::classify(const verdict& v, std::string_view gol
     return error_category::none;
   if (!v.parsed || !v.predicted)
     return error_category::syntax_error;
+  if (v.undecided)
+    return error_category::undecided;
   if (gold_pattern.find('+') != std::string_view::npos)
     return error_category::composition_error;
   const auto& pred = recognized(*v.predicted);

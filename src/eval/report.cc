@@ -367,7 +367,7 @@ std::vector<chart> lifted_charts(const lifted_report& r) {
         v.push_back(n ? 100.0 * get(p.errors, c) / n : 0.0);
         any = any || get(p.errors, c) > 0;
       }
-      if (any || c != error_category::other)
+      if (any || (c != error_category::other && c != error_category::undecided))
         rows.push_back({std::string(display_name(c)), v});
     }
     chart e;

@@ -28,12 +28,19 @@ std::uint64_t pair_key(ltl::formula p, ltl::formula g) noexcept {
   return (std::uint64_t{p.id()} << 32) | g.id();
 }
 
+// A decided pair, as stored in the memo.
+enum : char { not_equivalent = 0, same_language = 1, undecided = 2 };
+
+char outcome(std::optional<bool> v) noexcept {
+  return !v ? undecided : *v ? same_language : not_equivalent;
+}
+
 }  // namespace
 
 struct scorer::impl {
   scorer_options options;
   std::unordered_map<std::string, std::optional<ltl::formula>, string_hash, std::equal_to<>> parses;
-  std::unordered_map<std::uint64_t, bool> verdicts;
+  std::unordered_map<std::uint64_t, char> verdicts;  // pair_key -> outcome
   std::vector<std::unique_ptr<detail::equivalence_oracle>> oracles;
 
   unsigned num_threads() const {
@@ -70,7 +77,7 @@ struct scorer::impl {
         std::size_t i = next.fetch_add(1, std::memory_order_relaxed);
         if (i >= total)
           return;
-        out[i] = oracle.are_equivalent(todo[i].first, todo[i].second) ? 1 : 0;
+        out[i] = outcome(oracle.are_equivalent(todo[i].first, todo[i].second));
         done.fetch_add(1, std::memory_order_relaxed);
       }
     };
@@ -78,7 +85,7 @@ struct scorer::impl {
       // Inline, reporting progress every so often.
       auto& oracle = *oracles[0];
       for (std::size_t i = 0; i < total; ++i) {
-        out[i] = oracle.are_equivalent(todo[i].first, todo[i].second) ? 1 : 0;
+        out[i] = outcome(oracle.are_equivalent(todo[i].first, todo[i].second));
         if (progress && (i % 64 == 0 || i + 1 == total))
           progress(i + 1, total);
       }
@@ -128,13 +135,13 @@ std::optional<ltl::formula> scorer::read(std::string_view text) {
 bool scorer::equivalent(ltl::formula predicted, ltl::formula gold) {
   const auto key = pair_key(predicted, gold);
   if (auto it = impl_->verdicts.find(key); it != impl_->verdicts.end())
-    return it->second;
+    return it->second == same_language;
   if (impl_->oracles.empty()) {
     impl_->oracles.push_back(std::make_unique<detail::equivalence_oracle>());
   }
-  const bool v = impl_->oracles[0]->are_equivalent(predicted, gold);
+  const char v = outcome(impl_->oracles[0]->are_equivalent(predicted, gold));
   impl_->verdicts.emplace(key, v);
-  return v;
+  return v == same_language;
 }
 
 std::vector<verdict> scorer::score(std::span<const scoring_pair> pairs,
@@ -163,11 +170,14 @@ std::vector<verdict> scorer::score(std::span<const scoring_pair> pairs,
   std::vector<char> decided;
   impl_->decide(todo, decided, progress);
   for (std::size_t k = 0; k < todo.size(); ++k) {
-    impl_->verdicts.emplace(pair_key(todo[k].first, todo[k].second), decided[k] != 0);
+    impl_->verdicts.emplace(pair_key(todo[k].first, todo[k].second), decided[k]);
   }
   for (auto& v : out) {
-    if (v.parsed)
-      v.correct = impl_->verdicts.at(pair_key(*v.predicted, v.gold));
+    if (!v.parsed)
+      continue;
+    const char o = impl_->verdicts.at(pair_key(*v.predicted, v.gold));
+    v.correct = o == same_language;
+    v.undecided = o == undecided;
   }
   return out;
 }

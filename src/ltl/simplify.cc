@@ -159,10 +159,14 @@ class simplifier {
       case op::U:
         if (o_.eventual_universal && is_eventual(ch[1]))
           return ch[1];
+        if (o_.eventual_universal && ends_at_first_failure(ch[0], ch[1], op::And))
+          return formula::F(ch[1]);  // f U (!f & e) = F(!f & e)
         break;
       case op::R:
         if (o_.eventual_universal && is_universal(ch[1]))
           return ch[1];
+        if (o_.eventual_universal && ends_at_first_failure(ch[0], ch[1], op::Or))
+          return formula::G(ch[1]);  // f R (!f | u) = G(!f | u)
         break;
       case op::And:
       case op::Or:
@@ -171,6 +175,25 @@ class simplifier {
         break;
     }
     return f;
+  }
+
+  // `f U g` where g is `!f` conjoined with pure eventualities (`join` And), or `f R g` where
+  // g is `!f` joined with purely universal formulas (`join` Or). Then f U g = F g: the first
+  // position where f fails must be where g holds (f holds before it), and an eventuality that
+  // holds at a later position where !f does holds there too; dually f R g = G g.
+  static bool ends_at_first_failure(formula f, formula g, op join) {
+    const formula not_f = formula::Not(f);
+    if (g == not_f) return true;
+    if (!g.is(join)) return false;
+    bool found = false;
+    for (formula c : g.children()) {
+      if (c == not_f) {
+        found = true;
+      } else if (join == op::And ? !is_eventual(c) : !is_universal(c)) {
+        return false;
+      }
+    }
+    return found;
   }
 
   formula rewrite_nary(formula f) {

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "aut_util.hh"
+#include "lang2ltl/core/error.hh"
 #include "lang2ltl/automata/emptiness.hh"
 #include "lang2ltl/automata/equivalence.hh"
 #include "lang2ltl/automata/translate.hh"
@@ -66,9 +67,7 @@ TEST(Random, MembershipAndComplementOn10000Formulas) {
       }
       // A witness of a non-empty automaton is a model of the formula.
       if (auto run = find_accepting_run(a)) {
-        std::vector<ltl::valuation> pre, cyc;
-        for (letter l : run->prefix) pre.push_back({});
-        for (letter l : run->cycle) cyc.push_back({});
+        std::vector<ltl::valuation> pre(run->prefix.size()), cyc(run->cycle.size());
         for (std::size_t j = 0; j < run->prefix.size(); ++j) {
           for (std::size_t b = 0; b < a.aps().size(); ++b) {
             if (run->prefix[j] >> b & 1) pre[j].push_back(a.aps()[b]);
@@ -119,6 +118,10 @@ TEST(Random, EquivalenceVerdictsAgreeWithEvaluator) {
   checker_options no_filter;
   no_filter.random_lassos = 0;
   language_checker lc_products(no_filter);
+  // A first round so small that most formulas miss it: both rounds and every mix of them run.
+  checker_options tiny_first_round = no_filter;
+  tiny_first_round.first_round_states = 3;
+  language_checker lc_rounds(tiny_first_round);
   ltl::random_formula_options ro;
   ro.seed = 99;
   ro.min_size = 3;
@@ -139,6 +142,9 @@ TEST(Random, EquivalenceVerdictsAgreeWithEvaluator) {
     const auto d = lc.difference(f, g);
     const auto d2 = lc_products.difference(f, g);
     ASSERT_EQ(d.has_value(), d2.has_value()) << ltl::to_infix(f) << " vs " << ltl::to_infix(g);
+    const auto d3 = lc_rounds.difference(f, g);
+    ASSERT_EQ(d.has_value(), d3.has_value()) << ltl::to_infix(f) << " vs " << ltl::to_infix(g);
+    if (d3) expect_distinguishes(f, g, *d3);
     ASSERT_EQ(lc.are_equivalent(f, g), !d.has_value());
     if (d) {
       ++different;
@@ -165,6 +171,30 @@ TEST(Random, EquivalenceVerdictsAgreeWithEvaluator) {
   // Both kinds must be well represented: about 1 in 30 pairs each at least.
   EXPECT_GT(equivalent, test::scaled(100));
   EXPECT_GT(different, test::scaled(100));
+}
+
+// A pair the model output of the type-holdout evaluation gave: the first formula's tableau
+// has tens of thousands of states (concurrent attempts at a long restricted-avoidance chain
+// under G F), the other three automata are small and already show a difference. The checker
+// must find it without the large translation, which here exceeds the state limit.
+TEST(Checker, SmallAutomataDecideBeforeALargeTableauIsBuilt) {
+  const auto chain = [](int n) {  // F(d & (d U (!d & (!d U F(...)))))), n blocks of d
+    std::string s = "Fh";
+    for (int i = 0; i < n; ++i) s = "F(d & (d U (!d & (!d U " + s + "))))";
+    return s;
+  };
+  const formula f = ltl::parse_formula("Fa & GFb & GFc & GF" + chain(7)).value;
+  const formula g = ltl::parse_formula("F(b & F(a & F(c & F(d & Fh))))").value;
+  checker_options o;
+  o.random_lassos = 0;  // the product must find the difference, not a lucky lasso
+  o.translation.max_states = 2048;
+  EXPECT_THROW(translate(f, o.translation), error);
+  language_checker lc(o);
+  const auto d = lc.difference(f, g);
+  ASSERT_TRUE(d.has_value());
+  expect_distinguishes(f, g, *d);
+  // When the large automaton is needed (both sides hold the chain), the limit is reported.
+  EXPECT_THROW(lc.difference(f, formula::And(f, formula::X(formula::F(formula::ap("a"))))), error);
 }
 
 }  // namespace

@@ -5,6 +5,8 @@
 
 #include <string>
 
+#include "lang2ltl/ltl/parse.hh"
+
 namespace lang2ltl::eval {
 namespace {
 
@@ -63,8 +65,20 @@ TEST(ErrorCategories, CompositionError) {
             error_category::syntax_error);
 }
 
+TEST(ErrorCategories, UndecidedIsItsOwnCategory) {
+  // A verdict the checker could not reach (an automaton over its limits) is wrong, and says so.
+  verdict v;
+  v.parsed = true;
+  v.undecided = true;
+  v.gold = ltl::parse_formula("& F a F b").value;
+  v.predicted = ltl::parse_formula("& G F a G F b").value;
+  error_classifier c;
+  EXPECT_EQ(c.classify(v, "visit"), error_category::undecided);
+}
+
 TEST(ErrorCategories, Names) {
-  EXPECT_EQ(all_error_categories().size(), 7u);
+  EXPECT_EQ(all_error_categories().size(), 8u);
+  EXPECT_EQ(to_string(error_category::undecided), "undecided");
   EXPECT_EQ(to_string(error_category::incorrect_permutation), "incorrect_permutation");
   EXPECT_EQ(display_name(error_category::misclassified_type), "misclassified formula type");
 }

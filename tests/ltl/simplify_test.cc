@@ -108,6 +108,11 @@ TEST(Simplify, RulesFireAsDocumented) {
   expect_rewrite("a U Fb", "Fb", only(&simplify_options::eventual_universal));
   expect_rewrite("a R Gb", "Gb", only(&simplify_options::eventual_universal));
   expect_rewrite("XGFa", "GFa", only(&simplify_options::eventual_universal));
+  expect_rewrite("a U (!a & Fb)", "F(!a & Fb)", only(&simplify_options::eventual_universal));
+  expect_rewrite("a U !a", "F!a", only(&simplify_options::eventual_universal));
+  expect_rewrite("a R (!a | Gb)", "G(!a | Gb)", only(&simplify_options::eventual_universal));
+  expect_rewrite("a U (!a & b)", "a U (!a & b)", only(&simplify_options::eventual_universal));
+  expect_rewrite("a U (!b & Fc)", "a U (!b & Fc)", only(&simplify_options::eventual_universal));
   expect_rewrite("G(GFa & FGb)", "GFa & FGb", only(&simplify_options::eventual_universal));
   expect_rewrite("G(Fa & FGb)", "G(Fa & FGb)", only(&simplify_options::eventual_universal));
   expect_rewrite("!(a -> b)", "a & !b", only(&simplify_options::nnf));
@@ -136,7 +141,7 @@ TEST(Simplify, ClassesOfEventualityAndUniversality) {
 formula rule_shaped(std::size_t k, random_formula_generator& sub) {
   using F = formula;
   const formula x = sub.next(), y = sub.next(), z = sub.next();
-  switch (k % 16) {
+  switch (k % 18) {
     case 0:
       return F::Or(F::U(x, y), F::U(x, z));
     case 1:
@@ -167,6 +172,10 @@ formula rule_shaped(std::size_t k, random_formula_generator& sub) {
       return F::Or(F::F(F::U(x, y)), F::G(F::W(y, z)));
     case 14:
       return F::And(F::F(F::M(x, y)), F::G(F::R(z, x)));
+    case 15:  // f U (!f & e), e a pure eventuality
+      return F::U(x, F::And(F::Not(x), F::F(y)));
+    case 16:  // f R (!f | u), u purely universal
+      return F::R(x, F::Or(F::Not(x), F::G(y)));
     default:
       return F::U(x, F::U(y, F::F(z)));
   }

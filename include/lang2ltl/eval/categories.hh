@@ -21,6 +21,7 @@ namespace lang2ltl::eval {
 enum class error_category {
   none,                    ///< the prediction is correct
   syntax_error,            ///< the prediction does not parse
+  undecided,               ///< equivalence to the gold formula exceeded the checker's limits
   misclassified_type,      ///< a recognized pattern (or composition of them) of the wrong type
   incorrect_propositions,  ///< the right pattern type, other propositions or another count n
   incorrect_permutation,   ///< the right pattern and propositions, in the wrong places

@@ -33,6 +33,9 @@ struct scoring_pair {
 struct verdict {
   bool parsed = false;                    ///< the prediction parsed (false: a syntax error)
   bool correct = false;                   ///< parsed and equivalent to the gold formula
+  /// Parsed, but the equivalence check exceeded the checker's limits (an automaton too large
+  /// to build): not counted as correct, and reported in its own error category.
+  bool undecided = false;
   std::optional<ltl::formula> predicted;  ///< the parsed prediction, when `parsed`
   ltl::formula gold;                      ///< the parsed gold formula
 };
@@ -55,7 +58,8 @@ class scorer {
   /// gold formula does not parse. Deterministic: independent of the number of threads.
   std::vector<verdict> score(std::span<const scoring_pair> pairs, const progress_fn& progress = {});
 
-  /// Whether `predicted` and `gold` have the same language (memoized; on the calling thread).
+  /// Whether `predicted` and `gold` have the same language (memoized; on the calling thread);
+  /// false when the check exceeds the checker's limits.
   bool equivalent(ltl::formula predicted, ltl::formula gold);
 
   /// The parsed formula of `text`, or nothing when it does not parse (memoized).
