@@ -18,6 +18,7 @@ struct train_args {
   bool resume = false, no_progress = false;
   int threads = 1, epochs = 8, batch = 64, compositions = 1000, repeat = 2;
   int synthetic = 10000, min_type = 120, validation = 0;
+  float short_parts = 0, shared_places = 0, either = 0;
   std::string vectors;
   unsigned long seed = 1;
 };
@@ -53,6 +54,17 @@ command add_train(CLI::App& root) {
   lifted->add_option("--batch", args->batch, "batch size")->check(CLI::Range(1, 4096));
   lifted->add_option("--seed", args->seed, "random seed");
   lifted->add_option("--compositions", args->compositions, "synthetic and/or compositions");
+  lifted->add_option("--short-parts", args->short_parts,
+                     "chance that each part of such a composition is a human row naming one place "
+                     "(the default model uses 0.5)")
+      ->check(CLI::Range(0.0, 1.0));
+  lifted->add_option("--shared-places", args->shared_places,
+                     "chance that a composition's second part names a place of the first (default "
+                     "model: 0.3)")
+      ->check(CLI::Range(0.0, 1.0));
+  lifted->add_option("--either", args->either,
+                     "chance that a choice composition starts with \"either\" (default model: 0.5)")
+      ->check(CLI::Range(0.0, 1.0));
   lifted->add_option("--repeat", args->repeat, "copies of each human row per epoch");
   lifted->add_option("--synthetic", args->synthetic,
                      "commands from the synthetic grammar (data/synthetic.hh), held-out material excluded");
@@ -90,6 +102,9 @@ command add_train(CLI::App& root) {
     o.batch = args->batch;
     o.seed = args->seed;
     o.compositions = args->compositions;
+    o.short_parts = args->short_parts;
+    o.shared_places = args->shared_places;
+    o.either = args->either;
     o.human_repeat = args->repeat;
     o.synthetic = args->synthetic;
     o.min_type_examples = args->min_type;

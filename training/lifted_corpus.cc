@@ -91,10 +91,18 @@ int num_counts(const std::vector<std::string>& toks) {
   return m;
 }
 
-std::vector<std::string> shifted(const std::vector<std::string>& toks, int slots, int counts) {
+// Renumbers a second part's slots and counts after the first part's `slots` and `counts`;
+// with `shared` >= 0 its first slot becomes the first part's slot `shared` instead (the same
+// place named again), and the others follow the first part's.
+std::vector<std::string> shifted(const std::vector<std::string>& toks, int slots, int counts,
+                                 int shared = -1) {
   std::vector<std::string> out;
   for (const auto& t : toks) {
-    if (is_slot(t)) out.push_back("@" + std::to_string(slot_index(t) + slots));
+    if (is_slot(t)) {
+      const int i = slot_index(t);
+      const int to = shared < 0 ? i + slots : i == 0 ? shared : i - 1 + slots;
+      out.push_back("@" + std::to_string(to));
+    }
     else if (is_count(t)) out.push_back("#" + std::to_string(std::stoi(t.substr(1)) + counts));
     else out.push_back(t);
   }
@@ -197,23 +205,37 @@ corpus build_corpus(const std::string& data_dir, const corpus_options& o) {
   if (!human.empty()) {
     std::uniform_int_distribution<std::size_t> pick(0, human.size() - 1);
     std::bernoulli_distribution use_or(0.35);
+    std::vector<std::size_t> one_place;  // rows naming one place and no count
+    for (std::size_t i = 0; i < human.size(); ++i) {
+      if (num_slots(human[i].source) == 1 && num_counts(human[i].source) == 0) one_place.push_back(i);
+    }
+    // Each option draws from the generator only when it is on, so recipes without it keep
+    // their corpus.
+    auto chance = [&](double p) { return p > 0 && std::bernoulli_distribution(p)(rng); };
+    auto part = [&]() -> const pair_example& {
+      if (!one_place.empty() && chance(o.short_parts))
+        return human[one_place[rng() % one_place.size()]];
+      return human[pick(rng)];
+    };
     for (int i = 0; i < o.compositions; ++i) {
-      const auto& a = human[pick(rng)];
-      const auto& b = human[pick(rng)];
+      const auto& a = part();
+      const auto& b = part();
       int sa = num_slots(a.source), ca = num_counts(a.source);
       if (sa + num_slots(b.source) > nlp::max_slots || ca + num_counts(b.source) > nlp::max_counts)
         continue;
       bool is_or = use_or(rng);
       const auto& conj = is_or ? or_words : and_words;
+      const int shared = sa > 0 && chance(o.shared_places) ? static_cast<int>(rng() % sa) : -1;
       pair_example e;
-      e.source = a.source;
+      if (is_or && chance(o.either)) e.source.push_back("either");
+      e.source.insert(e.source.end(), a.source.begin(), a.source.end());
       auto w = words(conj[rng() % conj.size()]);
       e.source.insert(e.source.end(), w.begin(), w.end());
-      auto bs = shifted(b.source, sa, ca);
+      auto bs = shifted(b.source, sa, ca, shared);
       e.source.insert(e.source.end(), bs.begin(), bs.end());
       e.program = {is_or ? "|" : "&"};
       e.program.insert(e.program.end(), a.program.begin(), a.program.end());
-      auto bp = shifted(b.program, sa, ca);
+      auto bp = shifted(b.program, sa, ca, shared);
       e.program.insert(e.program.end(), bp.begin(), bp.end());
       e.pattern = a.pattern + (is_or ? "|" : "&") + b.pattern;
       c.examples.push_back(std::move(e));

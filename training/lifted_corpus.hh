@@ -31,6 +31,13 @@ struct corpus_options {
   int human_repeat = 4;          ///< each human row appears this many times per epoch
   int max_list = 7;              ///< synthetic list lengths 1..max_list
   int compositions = 6000;       ///< synthetic and/or compositions of two human rows
+  /// Chance that each part of such a composition is drawn from the rows that name one place
+  /// and no count ("go to a" + "but" + "never go to b"): people join short clauses most.
+  double short_parts = 0.0;
+  /// Chance that the second part names a place of the first ("go to a" + "and" + "whenever
+  /// you visit a , go to b right after"), and that a choice starts with "either".
+  double shared_places = 0.0;
+  double either = 0.0;
   /// Commands drawn from the project's English grammar (data::synthesizer), with the split's
   /// held-out (pattern, n) pairs and types excluded (data::exclude_held_out).
   int synthetic = 0;

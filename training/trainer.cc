@@ -188,6 +188,9 @@ int train_lifted(const train_options& o, std::ostream& log) {
   co.style = o.style;
   co.seed = o.seed;
   co.compositions = o.compositions;
+  co.short_parts = o.short_parts;
+  co.shared_places = o.shared_places;
+  co.either = o.either;
   co.human_repeat = o.human_repeat;
   co.synthetic = o.synthetic;
   co.synthetic_composition_rate = o.synthetic_composition_rate;
@@ -235,6 +238,9 @@ int train_lifted(const train_options& o, std::ostream& log) {
   meta["examples_per_epoch"] = std::to_string(ex.size());
   meta["human_rows"] = std::to_string(corp.human_rows);
   meta["compositions"] = std::to_string(o.compositions);
+  if (o.short_parts > 0) meta["short_parts"] = std::to_string(o.short_parts);
+  if (o.shared_places > 0) meta["shared_places"] = std::to_string(o.shared_places);
+  if (o.either > 0) meta["either"] = std::to_string(o.either);
   meta["human_repeat"] = std::to_string(o.human_repeat);
   meta["train_seconds"] = std::to_string(static_cast<int>(total_s));
   meta["source_vocab"] = join_lines(vocab.tokens());
