@@ -17,6 +17,7 @@
 
 #include "lang2ltl/automata/scc.hh"
 #include "lang2ltl/core/error.hh"
+#include "lang2ltl/ltl/simplify.hh"
 
 namespace lang2ltl::automata {
 
@@ -256,9 +257,9 @@ struct obligations_hash {
 
 class translator {
  public:
-  translator(formula f, const translate_options& o) : opt_(o) {
+  // `aps`: the automaton's propositions (f's, or more), sorted by name.
+  translator(formula f, std::span<const formula> aps, const translate_options& o) : opt_(o) {
     root_ = nnf_.pos(f);
-    auto aps = f.atomic_propositions();
     if (aps.size() > 64) report_limit_error("more than 64 atomic propositions");
     aps_.assign(aps.begin(), aps.end());
     for (std::size_t i = 0; i < aps_.size(); ++i) ap_bit_[aps_[i].id()] = static_cast<unsigned>(i);
@@ -863,7 +864,9 @@ tgba postprocess(const tgba& in, const translate_options& o) {
 }
 
 tgba translate(formula f, const translate_options& o) {
-  translator t(f, o);
+  const auto aps = f.atomic_propositions();  // all of them, even those simplification drops
+  if (o.simplify_formula && f.depth() <= 100000) f = ltl::simplify(f);
+  translator t(f, aps, o);
   tgba a = postprocess(t.run(), o);
   if (o.name_states) t.name_states(a);
   return a;

@@ -138,12 +138,18 @@ class simplifier {
           if (a.is(op::M))
             return formula::F(formula::And(a[0], a[1]));  // F(f M g) = F(f&g)
         }
+        if (o_.split_infinitely_often && a.is(op::G))
+          if (auto s = split_recurrence(a[0], op::Or); s != a[0])
+            return s;
         break;
       }
       case op::G: {
         const formula a = ch[0];
         if (o_.eventual_universal && is_universal(a))
           return a;
+        if (o_.split_infinitely_often && a.is(op::F))
+          if (auto s = split_recurrence(a[0], op::And); s != a[0])
+            return s;
         if (o_.pull_x && a.is(op::X))
           return formula::X(formula::G(a[0]));
         if (o_.absorb_temporal) {
@@ -175,6 +181,22 @@ class simplifier {
         break;
     }
     return f;
+  }
+
+  // G F b (join And) or F G b (join Or) with b's eventual (universal) operands taken out:
+  // GF(f & e1 & e2) = GF f & GF e1 & GF e2, FG(f | u) = FG f | FG u. Returns `b` when b has no
+  // such operand (or is one alone).
+  static formula split_recurrence(formula b, op join) {
+    if (!b.is(join)) return b;
+    const bool gf = join == op::And;
+    std::vector<formula> rest, parts;
+    for (formula c : b.children()) (gf ? is_eventual(c) : is_universal(c)) ? parts.push_back(c) : rest.push_back(c);
+    if (parts.empty()) return b;
+    auto wrap = [gf](formula x) { return gf ? formula::G(formula::F(x)) : formula::F(formula::G(x)); };
+    std::vector<formula> out;
+    if (!rest.empty()) out.push_back(wrap(formula::make(join, std::move(rest))));
+    for (formula p : parts) out.push_back(wrap(p));
+    return formula::make(join, std::move(out));
   }
 
   // `f U g` where g is `!f` conjoined with pure eventualities (`join` And), or `f R g` where

@@ -173,10 +173,11 @@ TEST(Random, EquivalenceVerdictsAgreeWithEvaluator) {
   EXPECT_GT(different, test::scaled(100));
 }
 
-// A pair the model output of the type-holdout evaluation gave: the first formula's tableau
-// has tens of thousands of states (concurrent attempts at a long restricted-avoidance chain
-// under G F), the other three automata are small and already show a difference. The checker
-// must find it without the large translation, which here exceeds the state limit.
+// A pair the model output of the type-holdout evaluation gave: unsimplified, the first
+// formula's tableau has tens of thousands of states (concurrent attempts at a long
+// restricted-avoidance chain under G F), the other three automata are small and already show
+// a difference. The checker must find it without the large translation, which here exceeds
+// the state limit. (Simplification, off here, makes this formula small; others stay large.)
 TEST(Checker, SmallAutomataDecideBeforeALargeTableauIsBuilt) {
   const auto chain = [](int n) {  // F(d & (d U (!d & (!d U F(...)))))), n blocks of d
     std::string s = "Fh";
@@ -188,6 +189,7 @@ TEST(Checker, SmallAutomataDecideBeforeALargeTableauIsBuilt) {
   checker_options o;
   o.random_lassos = 0;  // the product must find the difference, not a lucky lasso
   o.translation.max_states = 2048;
+  o.translation.simplify_formula = false;
   EXPECT_THROW(translate(f, o.translation), error);
   language_checker lc(o);
   const auto d = lc.difference(f, g);

@@ -120,8 +120,25 @@ TEST(Translate, PairwiseConjunctionsOfTemplates) {
 
 // Each optimization switched off alone still gives a correct automaton, and never a
 // smaller one than the full pipeline on the templates' size budget.
+// G F over a restricted-avoidance chain: unsimplified, the tableau tracks every set of
+// concurrent attempts (over 16,000 states for eight blocks); simplified, the chain splits
+// into independent G F's and the automaton is tiny. Both translations must be right.
+TEST(Translate, RecurrenceOfALongChainStaysSmall) {
+  std::string chain = "Fh";
+  for (int i = 0; i < 7; ++i) chain = "F(d & (d U (!d & (!d U " + chain + "))))";
+  const formula f = parse("Fa & GFb & GFc & GF" + chain);
+  const tgba a = translate(f);
+  EXPECT_LE(a.num_states(), 4u);
+  EXPECT_FALSE(intersects(a, translate(formula::Not(f))));
+  expect_membership(a, f, 7, 200, "simplified chain");
+  ASSERT_EQ(a.aps().size(), 5u);  // a b c d h
+  // Simplification may drop a proposition; the automaton still reads it.
+  const tgba t = translate(parse("GF(a | !a) & Fb"));
+  EXPECT_EQ(t.aps().size(), 2u);
+}
+
 TEST(Translate, EachOptionOffStaysCorrect) {
-  for (int which = 0; which < 8; ++which) {
+  for (int which = 0; which < 9; ++which) {
     translate_options o;
     switch (which) {
       case 0: o.simplify_successors = false; break;
@@ -131,7 +148,11 @@ TEST(Translate, EachOptionOffStaysCorrect) {
       case 4: o.merge_states = false; break;
       case 5: o.merge_edges = false; break;
       case 6: o.simulation = false; break;
-      case 7: o = translate_options{false, false, false, false, false, false, false, false}; break;
+      case 7:
+        o = translate_options{false, false, false, false, false, false, false, false};
+        o.simplify_formula = false;
+        break;
+      case 8: o.simplify_formula = false; break;
     }
     ltl::random_formula_options ro;
     ro.seed = 100 + which;

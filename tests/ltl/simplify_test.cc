@@ -27,7 +27,7 @@ formula f(const char* text) {
 simplify_options none() {
   simplify_options o;
   o.nnf = o.complement_literals = o.absorption = o.merge_unary = o.merge_binary = o.pull_x =
-      o.absorb_temporal = o.eventual_universal = false;
+      o.absorb_temporal = o.eventual_universal = o.split_infinitely_often = false;
   return o;
 }
 
@@ -45,6 +45,7 @@ const rule rules[] = {
     {"pull_x", &simplify_options::pull_x},
     {"absorb_temporal", &simplify_options::absorb_temporal},
     {"eventual_universal", &simplify_options::eventual_universal},
+    {"split_infinitely_often", &simplify_options::split_infinitely_often},
 };
 
 simplify_options only(bool simplify_options::*flag) {
@@ -109,6 +110,13 @@ TEST(Simplify, RulesFireAsDocumented) {
   expect_rewrite("a R Gb", "Gb", only(&simplify_options::eventual_universal));
   expect_rewrite("XGFa", "GFa", only(&simplify_options::eventual_universal));
   expect_rewrite("a U (!a & Fb)", "F(!a & Fb)", only(&simplify_options::eventual_universal));
+  expect_rewrite("GF(a & F(b & Fc))", "GFa & GFb & GFc",
+                 only(&simplify_options::split_infinitely_often));
+  expect_rewrite("FG(a | Gb)", "FGa | FGGb", only(&simplify_options::split_infinitely_often));
+  expect_rewrite("GF(a & b)", "GF(a & b)", only(&simplify_options::split_infinitely_often));
+  // Together with the other rules a restricted-avoidance chain under G F falls apart.
+  expect_rewrite("GF(a & (a U (!a & (!a U F(a & (a U (!a & (!a U Fb))))))))",
+                 "G(Fa & F!a & Fb)", simplify_options{});
   expect_rewrite("a U !a", "F!a", only(&simplify_options::eventual_universal));
   expect_rewrite("a R (!a | Gb)", "G(!a | Gb)", only(&simplify_options::eventual_universal));
   expect_rewrite("a U (!a & b)", "a U (!a & b)", only(&simplify_options::eventual_universal));
@@ -141,7 +149,7 @@ TEST(Simplify, ClassesOfEventualityAndUniversality) {
 formula rule_shaped(std::size_t k, random_formula_generator& sub) {
   using F = formula;
   const formula x = sub.next(), y = sub.next(), z = sub.next();
-  switch (k % 18) {
+  switch (k % 20) {
     case 0:
       return F::Or(F::U(x, y), F::U(x, z));
     case 1:
@@ -176,6 +184,10 @@ formula rule_shaped(std::size_t k, random_formula_generator& sub) {
       return F::U(x, F::And(F::Not(x), F::F(y)));
     case 16:  // f R (!f | u), u purely universal
       return F::R(x, F::Or(F::Not(x), F::G(y)));
+    case 17:  // GF(f & e)
+      return F::G(F::F(F::And(x, F::F(F::And(y, F::F(z))))));
+    case 18:  // FG(f | u)
+      return F::F(F::G(F::Or(x, F::G(y))));
     default:
       return F::U(x, F::U(y, F::F(z)));
   }

@@ -33,6 +33,9 @@ struct translate_options {
   bool name_states = true;
   /// Translation throws lang2ltl::error (kind limit) beyond this many states.
   std::uint32_t max_states = 1u << 16;
+  /// Rewrite the formula with ltl::simplify first (e.g. `G F` over a long restricted-avoidance
+  /// chain becomes a few independent `G F`s); the automaton keeps all its propositions.
+  bool simplify_formula = true;
 };
 
 /// Translates `f` (any operators; it is put in negation normal form first) into a TGBA over

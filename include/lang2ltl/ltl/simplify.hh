@@ -39,8 +39,13 @@ struct simplify_options {
   /// `G(f W g) = G(f|g)`.
   bool absorb_temporal = true;
   /// With e a pure eventuality and u purely universal: `Fe = e`, `f U e = e`, `Gu = u`,
-  /// `f R u = u`, and `Xf = f` when f is both.
+  /// `f R u = u`, `Xf = f` when f is both, `f U (!f & e) = F(!f & e)` and
+  /// `f R (!f | u) = G(!f | u)`.
   bool eventual_universal = true;
+  /// With e a pure eventuality and u purely universal: `GF(f & e) = GFf & GFe` and
+  /// `FG(f | u) = FGf | FGu` (infinitely often f and e: e, holding infinitely often, holds
+  /// everywhere). Splits `G F` over long eventuality chains into independent parts.
+  bool split_infinitely_often = true;
 };
 
 /// Applies the enabled rules bottom-up until none applies. Result is equivalent to `f`.
