@@ -207,7 +207,8 @@ corpus build_corpus(const std::string& data_dir, const corpus_options& o) {
     std::bernoulli_distribution use_or(0.35);
     std::vector<std::size_t> one_place;  // rows naming one place and no count
     for (std::size_t i = 0; i < human.size(); ++i) {
-      if (num_slots(human[i].source) == 1 && num_counts(human[i].source) == 0) one_place.push_back(i);
+      if (num_slots(human[i].source) == 1 && num_counts(human[i].source) == 0)
+        one_place.push_back(i);
     }
     // Each option draws from the generator only when it is on, so recipes without it keep
     // their corpus.

@@ -190,9 +190,17 @@ class simplifier {
     if (!b.is(join)) return b;
     const bool gf = join == op::And;
     std::vector<formula> rest, parts;
-    for (formula c : b.children()) (gf ? is_eventual(c) : is_universal(c)) ? parts.push_back(c) : rest.push_back(c);
+    for (formula c : b.children()) {
+      if (gf ? is_eventual(c) : is_universal(c)) {
+        parts.push_back(c);
+      } else {
+        rest.push_back(c);
+      }
+    }
     if (parts.empty()) return b;
-    auto wrap = [gf](formula x) { return gf ? formula::G(formula::F(x)) : formula::F(formula::G(x)); };
+    auto wrap = [gf](formula x) {
+      return gf ? formula::G(formula::F(x)) : formula::F(formula::G(x));
+    };
     std::vector<formula> out;
     if (!rest.empty()) out.push_back(wrap(formula::make(join, std::move(rest))));
     for (formula p : parts) out.push_back(wrap(p));

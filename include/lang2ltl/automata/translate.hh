@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 /// \file
-/// LTL to TGBA translation (automata stage): a tableau expansion of the formula's negation
-/// normal form in the style of Couvreur (FM'99) and Duret-Lutz (IJCCBS'14), one acceptance
-/// mark per eventuality (F, U, M), followed by post-processing. Entry point: `translate`.
+/// LTL to TGBA translation (automata stage): formula simplification (ltl::simplify), then a
+/// tableau expansion of the negation normal form in the style of Couvreur (FM'99) and
+/// Duret-Lutz (IJCCBS'14), one acceptance mark per eventuality (F, U, M), followed by
+/// post-processing. Entry point: `translate`.
 /// Every optimization has a flag in `translate_options`, so differential tests can blame one.
 
 #include <cstdint>
@@ -38,7 +39,8 @@ struct translate_options {
   bool simplify_formula = true;
 };
 
-/// Translates `f` (any operators; it is put in negation normal form first) into a TGBA over
+/// Translates `f` (any operators; it is simplified with ltl::simplify unless
+/// `simplify_formula` is off, and put in negation normal form) into a TGBA over
 /// the formula's propositions, sorted by name. The result accepts exactly the models of `f`.
 /// \throws lang2ltl::error kind limit: over `max_states` states, over 64 propositions or
 /// over 32 acceptance sets after reduction.
