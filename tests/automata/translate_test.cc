@@ -118,8 +118,6 @@ TEST(Translate, PairwiseConjunctionsOfTemplates) {
   EXPECT_GT(checked, 100u);
 }
 
-// Each optimization switched off alone still gives a correct automaton, and never a
-// smaller one than the full pipeline on the templates' size budget.
 // G F over a restricted-avoidance chain: unsimplified, the tableau tracks every set of
 // concurrent attempts (over 16,000 states for eight blocks); simplified, the chain splits
 // into independent G F's and the automaton is tiny. Both translations must be right.
@@ -137,6 +135,8 @@ TEST(Translate, RecurrenceOfALongChainStaysSmall) {
   EXPECT_EQ(t.aps().size(), 2u);
 }
 
+// Each optimization switched off alone still gives a correct automaton, and never a
+// smaller one than the full pipeline on the templates' size budget.
 TEST(Translate, EachOptionOffStaysCorrect) {
   for (int which = 0; which < 9; ++which) {
     translate_options o;
