@@ -200,19 +200,38 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (what == "ensemble" && argc >= 4) {
-      // ensemble OUT IN... : one file whose members are the given models (decoded together)
+      // ensemble OUT IN... : one file whose members are the given models (decoded together);
+      // an input that is itself an ensemble contributes each of its members
       model::weights out;
-      const int k = argc - 3;
-      for (int m = 0; m < k; ++m) {
-        auto w = model::load_weights(argv[3 + m]);
-        if (w.meta.count("ensemble")) throw std::invalid_argument("nested ensemble");
-        const std::string pre = "m" + std::to_string(m) + ".";
-        for (auto& [key, v] : w.meta) out.meta[pre + key] = v;
-        for (auto& [name, t] : w.tensors) out.tensors[pre + name] = std::move(t);
-        if (m == 0) {
-          out.meta["model"] = w.meta_at("model");
-          out.meta["split"] = w.meta_at("split");
-          out.meta["program_vocab"] = w.meta_at("program_vocab");
+      int k = 0;
+      auto add_member = [&](std::map<std::string, std::string> meta,
+                            std::map<std::string, model::tensor> tensors) {
+        const std::string pre = "m" + std::to_string(k) + ".";
+        if (k == 0) {
+          out.meta["model"] = meta.at("model");
+          out.meta["split"] = meta.at("split");
+          out.meta["program_vocab"] = meta.at("program_vocab");
+        }
+        for (auto& [key, v] : meta) out.meta[pre + key] = std::move(v);
+        for (auto& [name, t] : tensors) out.tensors[pre + name] = std::move(t);
+        ++k;
+      };
+      for (int i = 3; i < argc; ++i) {
+        auto w = model::load_weights(argv[i]);
+        if (!w.meta.count("ensemble")) {
+          add_member(std::move(w.meta), std::move(w.tensors));
+          continue;
+        }
+        const int members = std::stoi(w.meta_at("ensemble"));
+        for (int m = 0; m < members; ++m) {
+          const std::string pre = "m" + std::to_string(m) + ".";
+          std::map<std::string, std::string> meta;
+          std::map<std::string, model::tensor> tensors;
+          for (auto& [key, v] : w.meta)
+            if (key.starts_with(pre)) meta[key.substr(pre.size())] = v;
+          for (auto& [name, t] : w.tensors)
+            if (name.starts_with(pre)) tensors[name.substr(pre.size())] = std::move(t);
+          add_member(std::move(meta), std::move(tensors));
         }
       }
       out.meta["ensemble"] = std::to_string(k);

@@ -324,6 +324,17 @@ const std::vector<pattern_forms>& pattern_table() {
                              "(and|so) (do not|never) <go> $1 before (that|then)"},
            {tag::decl, 2, 2, "$2 (must|has to) (be visited|come) before (any visit to|you "
                              "enter|you <go>) $1"},
+           // the avoidance lasts while the robot is on its way: "go to b without passing a"
+           {tag::imp, 2, 2, "<go> $2 without (going through|passing through|passing|going "
+                            "past|<going>|entering) $1 [(first|on the way|along the way)]"},
+           {tag::imp, 2, 2, "<go> $2 while (avoiding|staying away from|steering clear of|"
+                            "keeping away from) $1"},
+           {tag::imp, 2, 2, "(avoid|stay away from|steer clear of|do not (go|pass) through) $1 "
+                            "(while <going>|on (the|your) way to|as you head to) $2"},
+           {tag::imp, 2, 2, "on (the|your) way to $2 , (avoid|stay away from|do not (go|pass) "
+                            "through|do not <go>) $1"},
+           {tag::imp, 2, 2, "<go> $2 , (but|and) (do not|never) (go through|pass through|pass|"
+                            "<go>) $1 (on the way|along the way|before you get there)"},
        }},
       {pattern::future_avoidance,
        {
@@ -347,7 +358,8 @@ const std::vector<pattern_forms>& pattern_table() {
            {tag::imp, 1, any, "(avoid|stay away from|keep away from|steer clear of|keep out "
                               "of) @and [<always>]"},
            {tag::imp, 1, any, "avoid (going to|visiting|entering) @or [<always>]"},
-           {tag::neg, 1, any, "(never|do not ever) (<go>|enter|set foot in) @or"},
+           {tag::neg, 1, any, "(never|do not ever) (<go>|enter|set foot in|go through|pass "
+                              "through|pass by|cross) @or"},
            {tag::neg, 1, any, "do not (<go>|enter) @or [<ever>]"},
            {tag::decl, 1, any, "you (must|should|may) never (<go>|enter) @or"},
            {tag::decl, 1, any, "you <cannot> (<go>|enter) @or [<ever>]"},
@@ -357,8 +369,10 @@ const std::vector<pattern_forms>& pattern_table() {
            {tag::imp, 1, any, "make sure (that)? you never (<go>|enter) @or"},
            {tag::ger, 1, any, "(avoiding|staying away from|steering clear of|keeping away "
                               "from) @and"},
-           {tag::ger, 1, any, "(never going to|never visiting|never entering) @or"},
-           {tag::wout, 1, any, "(ever)? (going to|visiting|entering|setting foot in) @or"},
+           {tag::ger, 1, any, "(never going to|never visiting|never entering|never passing "
+                              "through|never going through) @or"},
+           {tag::wout, 1, any, "(ever)? (going to|visiting|entering|setting foot in|going "
+                               "through|passing through) @or"},
        }},
       {pattern::upper_restricted_avoidance,
        {
@@ -583,6 +597,13 @@ int composition_weight(pattern p) {
 }
 
 int connector_weight(const connector& c) { return c.op == '&' ? 3 : 1; }
+
+// Tasks that are over once a finite sequence of visits is done.
+bool ends_when_done(pattern p) {
+  return p == pattern::sequenced_visit || p == pattern::ordered_visit ||
+         p == pattern::strictly_ordered_visit || p == pattern::lower_restricted_avoidance ||
+         p == pattern::exact_restricted_avoidance;
+}
 
 bool is_restrictive(pattern p) {
   return p == pattern::global_avoidance || p == pattern::past_avoidance ||
@@ -1035,6 +1056,14 @@ struct synthesizer::impl {
     return ns[pick(rng, ns.size())];
   }
 
+  /// The size of one part of a composition: as draw_n, with one place (list patterns) twice
+  /// as likely as each other size, since people mostly join one-place clauses ("go to a , but
+  /// never go to b").
+  int draw_part_n(pattern p, std::mt19937_64& rng) const {
+    if (is_list(p) && allowed(p, min_k(p)) && chance(rng, 0.25)) return min_k(p);
+    return draw_n(p, rng, opts.max_props_per_part);
+  }
+
   /// The body of one pattern instance with a form of one of `tags`.
   rendered render(pattern p, int n, std::span<const std::string> letters,
                   std::initializer_list<tag> tags, std::mt19937_64& rng) const {
@@ -1147,13 +1176,24 @@ struct synthesizer::impl {
         candidates.erase(std::find(candidates.begin(), candidates.end(), p));
       }
       if (static_cast<int>(chosen.size()) != parts) continue;
+      // "A while avoiding B" / "A without going to B": the avoidance lasts as long as A does.
+      // A visit ends when its place is reached, so "go to a while avoiding b" is !b U a, as
+      // the human data reads it (a past avoidance, hence only where that may be produced);
+      // an endless A (patrolling, reactions) keeps G !b; a finite sequence or count would
+      // leave it unclear which step the avoidance belongs to, so it is not drawn.
+      const bool avoids_while = (c.needs == 'G' || c.needs == 'W') &&
+                                chosen.back() == pattern::global_avoidance;
+      const bool until_reading = avoids_while && chosen.front() == pattern::visit;
+      if (until_reading && !allowed(pattern::past_avoidance, 2)) continue;
+      if (avoids_while && ends_when_done(chosen.front())) continue;
       std::vector<std::string> pool = opts.letters;
       std::vector<std::vector<std::string>> bodies;
       std::vector<std::string> formulas, type_names, props;
+      std::vector<std::vector<std::string>> part_letters;
       bool failed = false;
       for (int i = 0; i < parts; ++i) {
         const pattern p = chosen[static_cast<std::size_t>(i)];
-        const int n = draw_n(p, rng, opts.max_props_per_part);
+        const int n = draw_part_n(p, rng);
         const std::size_t k = is_counted(p) ? 1 : static_cast<std::size_t>(n);
         if (n < 0 || pool.size() < k) {
           failed = true;
@@ -1162,7 +1202,8 @@ struct synthesizer::impl {
         auto letters = draw_letters(k, pool, rng);
         // a later part may be about a place an earlier part names ("go to a , and whenever
         // you visit a , go to b right after")
-        if (i > 0 && !props.empty() && chance(rng, 0.3)) {
+        // (never the place an avoidance forbids: "go to a and never go to a" says nothing)
+        if (i > 0 && !props.empty() && p != pattern::global_avoidance && chance(rng, 0.3)) {
           letters[pick(rng, letters.size())] = props[pick(rng, props.size())];
         }
         const bool last = i + 1 == parts;
@@ -1179,6 +1220,7 @@ struct synthesizer::impl {
         }
         (void)want_tag;
         bodies.push_back(std::move(r.tokens));
+        part_letters.push_back(letters);
         formulas.push_back(lbt_of(p, n, letters));
         type_names.emplace_back(ltl::pattern_name(p));
         for (const auto& q : props_of(p, n, letters))
@@ -1211,7 +1253,14 @@ struct synthesizer::impl {
       e.props = std::move(props);
       e.utterance = join_tokens(toks, opts.punctuation);
       const std::string op(1, c.op == '|' ? '|' : '&');
-      if (parts == 2) {
+      if (until_reading) {
+        // one goal, one avoided place: the past avoidance !b U a (a longer list would make
+        // the reading of "while" less clear still)
+        if (part_letters[0].size() != 1 || part_letters[1].size() != 1) continue;
+        e.props = {part_letters[1][0], part_letters[0][0]};
+        e.ltl = lbt_of(pattern::past_avoidance, 2, e.props);
+        e.pattern_type = std::string(ltl::pattern_name(pattern::past_avoidance));
+      } else if (parts == 2) {
         e.ltl = op + " " + formulas[0] + " " + formulas[1];
       } else if (c.op == 'm') {
         e.ltl = "& " + formulas[0] + " | " + formulas[1] + " " + formulas[2];

@@ -97,6 +97,37 @@ TEST(synthetic, every_gold_formula_parses_and_is_its_pattern) {
   EXPECT_GT(composed, 1000);
 }
 
+TEST(synthetic, an_avoidance_while_visiting_lasts_until_the_visit) {
+  // "go to a while avoiding b" and "go to a without going to b" are !b U a, the catalogue's
+  // past avoidance (b, a), as the human data reads them; an avoidance beside an endless task
+  // stays G !b.
+  synth_options o;
+  o.composition_rate = 1.0;
+  o.max_parts = 2;
+  const synthesizer gen(o);
+  std::mt19937_64 rng(21);
+  int until_read = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const auto e = gen.sample(rng);  // every draw is a composition
+    const auto parts = pattern_labels(e.pattern_type);
+    if (e.pattern_type == "past_avoidance") {
+      ++until_read;
+      EXPECT_TRUE(e.utterance.find(" while ") != std::string::npos ||
+                  e.utterance.find(" without ") != std::string::npos)
+          << e.utterance;
+      EXPECT_EQ(e.ltl, expected_lbt(e)) << e.utterance;
+    } else if (parts.size() == 2 && parts[0] == "visit" && parts[1] == "global_avoidance") {
+      EXPECT_EQ(e.utterance.find(" while avoiding "), std::string::npos) << e.utterance;
+      EXPECT_EQ(e.utterance.find(" without ever going to "), std::string::npos) << e.utterance;
+    }
+  }
+  EXPECT_GT(until_read, 50);
+  // Where past avoidance may not be produced, neither may its composed form.
+  o.exclude_types = {"past_avoidance"};
+  const synthesizer held(o);
+  for (int i = 0; i < 5000; ++i) ASSERT_NE(held.sample(rng).pattern_type, "past_avoidance");
+}
+
 TEST(synthetic, matches_the_dataset_formulas_letter_for_letter) {
   // With the CSV's letters in order, every (pattern, n) of the CSV gets the CSV's formula.
   std::ifstream in(std::string(L2L_SHARED_DIR) +
