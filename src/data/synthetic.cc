@@ -325,8 +325,10 @@ const std::vector<pattern_forms>& pattern_table() {
            {tag::decl, 2, 2, "$2 (must|has to) (be visited|come) before (any visit to|you "
                              "enter|you <go>) $1"},
            // the avoidance lasts while the robot is on its way: "go to b without passing a"
+           // (not "without visiting": the human data's "do not visit b without visiting a"
+           // means the opposite order)
            {tag::imp, 2, 2, "<go> $2 without (going through|passing through|passing|going "
-                            "past|<going>|entering) $1 [(first|on the way|along the way)]"},
+                            "past) $1 [(first|on the way|along the way)]"},
            {tag::imp, 2, 2, "<go> $2 while (avoiding|staying away from|steering clear of|"
                             "keeping away from) $1"},
            {tag::imp, 2, 2, "(avoid|stay away from|steer clear of|do not (go|pass) through) $1 "
