@@ -3,9 +3,7 @@
 // grounded commands generated over the training half of the city databases and the indoor
 // maps, then reports its accuracy on the held-out half. Needs no training build (the tagger is
 // an averaged perceptron of our own).
-#include <algorithm>
 #include <chrono>
-#include <map>
 #include <filesystem>
 #include <iostream>
 
@@ -57,29 +55,11 @@ int run_train_rer(const rer_args& a) {
             << "\n";
 
   // Held-out check: evaluation sentences over the held-out cities, with the map check.
-  auto dbs = rer::load_databases(data + "/osm_landmarks");
-  std::vector<std::string> names;
-  for (const auto& d : dbs) names.push_back(d.name);
-  const auto halves = rer::split_databases(names);
-  std::vector<rer::database> held;
-  for (auto& d : dbs)
-    if (std::find(halves.held_out.begin(), halves.held_out.end(), d.name) != halves.held_out.end())
-      held.push_back(std::move(d));
-  const auto cmds = rer::generate_corpus(held, rer::load_lifted_split(csv).eval,
-                                         {.passes = a.eval_passes, .seed = 4242});
-  std::map<std::string, nlp::reg::grounder> grounders;
-  for (const auto& d : held) grounders.emplace("grounded " + d.name, nlp::reg::grounder(d.map, res));
-  std::size_t alone = 0, checked = 0;
-  for (const auto& c : cmds) {
-    const auto gold = rer::to_example(c);
-    auto found = t.find(c.rec.text);
-    alone += rer::same_spans(found, gold.spans);
-    nlp::reg::cross_check(c.rec.text, found, grounders.at(c.rec.source));
-    checked += rer::same_spans(found, gold.spans);
-  }
-  const double n = static_cast<double>(std::max<std::size_t>(1, cmds.size()));
-  std::cout << "held-out cities (" << cmds.size() << " commands): RER " << 100.0 * alone / n
-            << " % alone, " << 100.0 * checked / n << " % with the map check\n";
+  const auto dbs = rer::load_databases(data + "/osm_landmarks");
+  const auto cmds = rer::held_out_commands(dbs, csv, a.eval_passes, 4242);
+  const auto acc = rer::score_tagger(t, cmds, dbs, res);
+  std::cout << "held-out cities (" << acc.commands << " commands): RER " << 100.0 * acc.alone
+            << " % alone, " << 100.0 * acc.with_map_check << " % with the map check\n";
   return exit_ok;
 }
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "lang2ltl/core/error.hh"
@@ -103,6 +104,44 @@ lifted_split load_lifted_split(const std::string& csv_path, int holdout_mod) {
   lifted_split s;
   for (auto& r : rows.value) (is_eval_row(r.csv_row, holdout_mod) ? s.eval : s.train).push_back(std::move(r));
   return s;
+}
+
+std::vector<data::grounded_command> held_out_commands(std::span<const database> databases,
+                                                      const std::string& lifted_csv, int passes,
+                                                      std::uint64_t seed) {
+  std::vector<std::string> names;
+  for (const auto& d : databases) names.push_back(d.name);
+  const auto halves = split_databases(names);
+  std::vector<database> held;
+  for (const auto& d : databases)
+    if (std::find(halves.held_out.begin(), halves.held_out.end(), d.name) != halves.held_out.end())
+      held.push_back(d);
+  return generate_corpus(held, load_lifted_split(lifted_csv).eval,
+                         {.passes = passes, .seed = seed});
+}
+
+rer_accuracy score_tagger(
+    const tagger& t, std::span<const data::grounded_command> commands,
+    std::span<const database> databases, const reg::resources& resources,
+    const std::function<void(const data::grounded_command&, const std::vector<span>&)>& on_miss) {
+  std::map<std::string, reg::grounder, std::less<>> grounders;
+  for (const auto& d : databases) grounders.emplace("grounded " + d.name, reg::grounder(d.map, resources));
+  std::size_t alone = 0, checked = 0;
+  for (const auto& c : commands) {
+    const auto gold = to_example(c);
+    auto found = t.find(c.rec.text);
+    alone += same_spans(found, gold.spans);
+    reg::cross_check(c.rec.text, found, grounders.at(c.rec.source));
+    const bool good = same_spans(found, gold.spans);
+    checked += good;
+    if (!good && on_miss) on_miss(c, found);
+  }
+  rer_accuracy a;
+  a.commands = commands.size();
+  const double n = static_cast<double>(std::max<std::size_t>(1, commands.size()));
+  a.alone = static_cast<double>(alone) / n;
+  a.with_map_check = static_cast<double>(checked) / n;
+  return a;
 }
 
 tagger train_city_tagger(const std::string& landmarks_dir, const std::string& indoor_dir,

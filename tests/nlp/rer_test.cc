@@ -119,46 +119,31 @@ std::string shipped_weights() { return std::string(L2L_SOURCE_DIR) + "/models/re
 
 /// The held-out evaluation set: lifted evaluation rows over the held-out cities.
 std::vector<data::grounded_command> held_out_commands(int passes, std::uint64_t seed) {
-  auto dbs = load_databases(std::string(L2L_SHARED_DIR) + "/data/osm_landmarks");
-  std::vector<std::string> names;
-  for (const auto& d : dbs) names.push_back(d.name);
-  auto split = split_databases(names);
-  std::vector<database> held;
-  for (auto& d : dbs)
-    if (std::find(split.held_out.begin(), split.held_out.end(), d.name) != split.held_out.end())
-      held.push_back(std::move(d));
-  auto lifted = load_lifted_split(std::string(L2L_SHARED_DIR) +
-                                  "/data/lang2ltl_lifted/symbolic_batch12_noperm_pun.csv");
-  return generate_corpus(held, lifted.eval, {.passes = passes, .seed = seed});
+  return held_out_commands(load_databases(std::string(L2L_SHARED_DIR) + "/data/osm_landmarks"),
+                           std::string(L2L_SHARED_DIR) +
+                               "/data/lang2ltl_lifted/symbolic_batch12_noperm_pun.csv",
+                           passes, seed);
 }
 
-/// RER accuracy (span sets exact) on held-out commands: tagger alone, and tagger + map check.
+/// RER accuracy (span sets exact) on held-out commands: tagger alone, and tagger + map check;
+/// `verbose` prints the first misses.
 std::pair<double, double> rer_accuracy(const tagger& t, const std::vector<data::grounded_command>& cmds,
                                        bool verbose) {
-  auto dbs = load_databases(std::string(L2L_SHARED_DIR) + "/data/osm_landmarks");
+  const auto dbs = load_databases(std::string(L2L_SHARED_DIR) + "/data/osm_landmarks");
   const auto res = reg::load_resources(std::string(L2L_SOURCE_DIR) + "/.cache/lexicon");
-  std::map<std::string, reg::grounder> grounders;
-  for (const auto& d : dbs) grounders.emplace("grounded " + d.name, reg::grounder(d.map, res));
-  std::size_t alone = 0, checked = 0;
   int shown = 0;
-  for (const auto& c : cmds) {
-    auto ex = to_example(c);
-    auto found = t.find(c.rec.text);
-    alone += same_spans(found, ex.spans);
-    reg::cross_check(c.rec.text, found, grounders.at(c.rec.source));
-    bool good = same_spans(found, ex.spans);
-    checked += good;
-    if (!good && verbose && shown++ < 30) {
-      std::fprintf(stderr, "MISS(map) %s\n   gold:", c.rec.text.c_str());
-      for (auto [b, en] : ex.spans) std::fprintf(stderr, " [%s]", c.rec.text.substr(b, en - b).c_str());
-      std::fprintf(stderr, "\n   got: ");
-      for (const auto& s : found)
-        if (s.kind == span_kind::expression) std::fprintf(stderr, " [%s]", s.text.c_str());
-      std::fprintf(stderr, "\n");
-    }
-  }
-  const double n = static_cast<double>(cmds.size());
-  return {static_cast<double>(alone) / n, static_cast<double>(checked) / n};
+  const auto acc = score_tagger(t, cmds, dbs, res, [&](const data::grounded_command& c,
+                                                       const std::vector<span>& found) {
+    if (!verbose || shown++ >= 30) return;
+    std::fprintf(stderr, "MISS(map) %s\n   gold:", c.rec.text.c_str());
+    for (auto [b, en] : to_example(c).spans)
+      std::fprintf(stderr, " [%s]", c.rec.text.substr(b, en - b).c_str());
+    std::fprintf(stderr, "\n   got: ");
+    for (const auto& s : found)
+      if (s.kind == span_kind::expression) std::fprintf(stderr, " [%s]", s.text.c_str());
+    std::fprintf(stderr, "\n");
+  });
+  return {acc.alone, acc.with_map_check};
 }
 
 TEST(RerShipped, HeldOutCities) {

@@ -8,6 +8,7 @@
 /// `load_city_databases`.
 
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <string>
 #include <vector>
@@ -17,6 +18,7 @@
 #include "lang2ltl/maps/semantic_map.hh"
 #include "lang2ltl/nlp/embeddings.hh"
 #include "lang2ltl/nlp/lexicon.hh"
+#include "lang2ltl/nlp/reg.hh"
 #include "lang2ltl/nlp/rer.hh"
 
 namespace lang2ltl::nlp::rer {
@@ -93,11 +95,34 @@ struct city_tagger_report {
 /// (split_databases) and every indoor map in `indoor_dir` (may be empty), grounded with the
 /// training rows of `lifted_csv` (is_eval_row false) and synthetic commands; word classes from
 /// `vectors` and `lex` (either may be empty). Deterministic for a recipe.
-/// 	hrows lang2ltl::error (io / input) when a database or the CSV cannot be read.
+/// \throws lang2ltl::error (io / input) when a database or the CSV cannot be read.
 tagger train_city_tagger(const std::string& landmarks_dir, const std::string& indoor_dir,
                          const std::string& lifted_csv, const embeddings& vectors,
                          const lexicon& lex, const city_tagger_recipe& recipe = {},
                          city_tagger_report* report = nullptr);
+
+/// The held-out RER evaluation set of issue 5: the evaluation rows of `lifted_csv`
+/// (is_eval_row) grounded `passes` times over each of the held-out half of `databases`
+/// (split_databases). \throws lang2ltl::error (io / input) when the CSV cannot be read.
+std::vector<data::grounded_command> held_out_commands(std::span<const database> databases,
+                                                      const std::string& lifted_csv, int passes,
+                                                      std::uint64_t seed);
+
+/// RER accuracy: the share of commands whose expression spans are exactly the gold ones.
+struct rer_accuracy {
+  double alone = 0;           ///< the tagger's spans
+  double with_map_check = 0;  ///< after reg::cross_check against the command's database
+  std::size_t commands = 0;
+};
+
+/// Scores `t` on grounded commands over `databases` (each command names its database in
+/// `rec.source`, "grounded NAME"). `on_miss`, if set, sees each command the map check leaves
+/// wrong with the spans found. \throws std::out_of_range when a command's database is absent.
+rer_accuracy score_tagger(
+    const tagger& t, std::span<const data::grounded_command> commands,
+    std::span<const database> databases, const reg::resources& resources,
+    const std::function<void(const data::grounded_command&, const std::vector<span>&)>& on_miss =
+        {});
 
 /// Word classes for the tagger: k-means clusters of the `max_words` most frequent vectors and
 /// the WordNet parts of speech of those words (either resource may be empty).
