@@ -326,7 +326,8 @@ const std::vector<pattern_forms>& pattern_table() {
                              "enter|you <go>) $1"},
            // the avoidance lasts while the robot is on its way: "go to b without passing a"
            // (not "without visiting": the human data's "do not visit b without visiting a"
-           // means the opposite order)
+           // means the opposite order; and no "go to b , but never pass a on the way": it
+           // reads as "go to b , but never pass a", an avoidance for good, up to its last words)
            {tag::imp, 2, 2, "<go> $2 without (going through|passing through|passing|going "
                             "past) $1 [(first|on the way|along the way)]"},
            {tag::imp, 2, 2, "<go> $2 while (avoiding|staying away from|steering clear of|"
@@ -335,8 +336,6 @@ const std::vector<pattern_forms>& pattern_table() {
                             "(while <going>|on (the|your) way to|as you head to) $2"},
            {tag::imp, 2, 2, "on (the|your) way to $2 , (avoid|stay away from|do not (go|pass) "
                             "through|do not <go>) $1"},
-           {tag::imp, 2, 2, "<go> $2 , (but|and) (do not|never) (go through|pass through|pass|"
-                            "<go>) $1 (on the way|along the way|before you get there)"},
        }},
       {pattern::future_avoidance,
        {
