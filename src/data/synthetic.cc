@@ -1057,9 +1057,9 @@ struct synthesizer::impl {
     return ns[pick(rng, ns.size())];
   }
 
-  /// The size of one part of a composition: as draw_n, with one place (list patterns) twice
-  /// as likely as each other size, since people mostly join one-place clauses ("go to a , but
-  /// never go to b").
+  /// The size of one part of a composition: one place (list patterns) in a quarter of the
+  /// draws, else as draw_n (so with sizes 1..3 one place is twice as likely as each other size),
+  /// since people mostly join one-place clauses ("go to a , but never go to b").
   int draw_part_n(pattern p, std::mt19937_64& rng) const {
     if (is_list(p) && allowed(p, min_k(p)) && chance(rng, 0.25)) return min_k(p);
     return draw_n(p, rng, opts.max_props_per_part);
