@@ -202,39 +202,11 @@ int main(int argc, char** argv) {
     if (what == "ensemble" && argc >= 4) {
       // ensemble OUT IN... : one file whose members are the given models (decoded together);
       // an input that is itself an ensemble contributes each of its members
-      model::weights out;
-      int k = 0;
-      auto add_member = [&](std::map<std::string, std::string> meta,
-                            std::map<std::string, model::tensor> tensors) {
-        const std::string pre = "m" + std::to_string(k) + ".";
-        if (k == 0) {
-          out.meta["model"] = meta.at("model");
-          out.meta["split"] = meta.at("split");
-          out.meta["program_vocab"] = meta.at("program_vocab");
-        }
-        for (auto& [key, v] : meta) out.meta[pre + key] = std::move(v);
-        for (auto& [name, t] : tensors) out.tensors[pre + name] = std::move(t);
-        ++k;
-      };
-      for (int i = 3; i < argc; ++i) {
-        auto w = model::load_weights(argv[i]);
-        if (!w.meta.count("ensemble")) {
-          add_member(std::move(w.meta), std::move(w.tensors));
-          continue;
-        }
-        const int members = std::stoi(w.meta_at("ensemble"));
-        for (int m = 0; m < members; ++m) {
-          const std::string pre = "m" + std::to_string(m) + ".";
-          std::map<std::string, std::string> meta;
-          std::map<std::string, model::tensor> tensors;
-          for (auto& [key, v] : w.meta)
-            if (key.starts_with(pre)) meta[key.substr(pre.size())] = v;
-          for (auto& [name, t] : w.tensors)
-            if (name.starts_with(pre)) tensors[name.substr(pre.size())] = std::move(t);
-          add_member(std::move(meta), std::move(tensors));
-        }
-      }
-      out.meta["ensemble"] = std::to_string(k);
+      std::vector<model::weights> members;
+      for (int i = 3; i < argc; ++i)
+        for (auto& m : model::ensemble_members(model::load_weights(argv[i])))
+          members.push_back(std::move(m));
+      const model::weights out = model::make_ensemble(std::move(members));
       model::save_weights(out, argv[2]);
       auto tr = nlp::load_lifted_translator(argv[2]);  // checks it loads
       std::cerr << "wrote " << argv[2] << ": ensemble of " << tr.ensemble_size() << "\n";

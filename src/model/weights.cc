@@ -173,4 +173,53 @@ void save_weights(const weights& w, const std::string& path) {
   if (!out) throw error(error::kind::io, "cannot write model file '" + path + "'");
 }
 
+std::vector<weights> ensemble_members(weights&& w) {
+  std::vector<weights> out;
+  if (w.meta.find("ensemble") == w.meta.end()) {
+    out.push_back(std::move(w));
+    return out;
+  }
+  const int k = w.meta_int("ensemble");
+  if (k < 1 || k > 64) throw error(error::kind::model, "weights: bad ensemble size");
+  out.resize(static_cast<std::size_t>(k));
+  // member k's keys are "m{k}.REST"; -1 for a key of no member
+  auto member_of = [&](const std::string& name, std::string& rest) -> int {
+    if (name.size() < 3 || name[0] != 'm') return -1;
+    auto dot = name.find('.');
+    if (dot == std::string::npos || dot == 1) return -1;
+    int m = 0;
+    for (std::size_t i = 1; i < dot; ++i) {
+      if (name[i] < '0' || name[i] > '9') return -1;
+      m = m * 10 + (name[i] - '0');
+    }
+    if (m >= k) return -1;
+    rest = name.substr(dot + 1);
+    return m;
+  };
+  std::string rest;
+  for (auto& [key, value] : w.meta)
+    if (int m = member_of(key, rest); m >= 0) out[static_cast<std::size_t>(m)].meta[rest] = std::move(value);
+  for (auto& [name, t] : w.tensors) {
+    int m = member_of(name, rest);
+    if (m < 0) throw error(error::kind::model, "weights: ensemble tensor " + name + " names no member");
+    out[static_cast<std::size_t>(m)].tensors[rest] = std::move(t);
+  }
+  return out;
+}
+
+weights make_ensemble(std::vector<weights> members) {
+  if (members.empty()) throw error(error::kind::model, "weights: an ensemble needs a member");
+  weights out;
+  for (const char* key : {"model", "split", "program_vocab"}) out.meta[key] = members[0].meta_at(key);
+  for (std::size_t k = 0; k < members.size(); ++k) {
+    if (members[k].meta.count("ensemble"))
+      throw error(error::kind::model, "weights: an ensemble member is itself an ensemble");
+    const std::string pre = "m" + std::to_string(k) + ".";
+    for (auto& [key, v] : members[k].meta) out.meta[pre + key] = std::move(v);
+    for (auto& [name, t] : members[k].tensors) out.tensors[pre + name] = std::move(t);
+  }
+  out.meta["ensemble"] = std::to_string(members.size());
+  return out;
+}
+
 }  // namespace lang2ltl::model

@@ -39,41 +39,11 @@ vocabulary source_vocab(const model::weights& w) {
 }
 
 
-// The members of an ensemble file: metadata and tensors under "m{k}." become member k's
-// (moved out of `w`).
+// The members of an ensemble file (moved out of `w`), shared.
 std::vector<std::shared_ptr<const model::weights>> split_members(model::weights&& w) {
   std::vector<std::shared_ptr<const model::weights>> out;
-  auto it = w.meta.find("ensemble");
-  if (it == w.meta.end()) {
-    out.push_back(std::make_shared<const model::weights>(std::move(w)));
-    return out;
-  }
-  const int k = w.meta_int("ensemble");
-  if (k < 1 || k > 64) throw error(error::kind::model, "weights: bad ensemble size");
-  std::vector<model::weights> parts(static_cast<std::size_t>(k));
-  auto member_of = [&](const std::string& name, std::string& rest) -> int {
-    if (name.size() < 3 || name[0] != 'm') return -1;
-    auto dot = name.find('.');
-    if (dot == std::string::npos || dot == 1) return -1;
-    int m = 0;
-    for (std::size_t i = 1; i < dot; ++i) {
-      if (name[i] < '0' || name[i] > '9') return -1;
-      m = m * 10 + (name[i] - '0');
-    }
-    if (m >= k) return -1;
-    rest = name.substr(dot + 1);
-    return m;
-  };
-  std::string rest;
-  for (auto& [key, value] : w.meta)
-    if (int m = member_of(key, rest); m >= 0)
-      parts[static_cast<std::size_t>(m)].meta[rest] = std::move(value);
-  for (auto& [name, t] : w.tensors) {
-    int m = member_of(name, rest);
-    if (m < 0) throw error(error::kind::model, "weights: ensemble tensor " + name + " names no member");
-    parts[static_cast<std::size_t>(m)].tensors[rest] = std::move(t);
-  }
-  for (auto& p : parts) out.push_back(std::make_shared<const model::weights>(std::move(p)));
+  for (auto& m : model::ensemble_members(std::move(w)))
+    out.push_back(std::make_shared<const model::weights>(std::move(m)));
   return out;
 }
 

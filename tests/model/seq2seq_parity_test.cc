@@ -105,6 +105,41 @@ TEST(Weights, RoundTripAndRejectsDamage) {
   EXPECT_THROW(load_weights("/nonexistent/model.l2lw"), error);
 }
 
+TEST(Weights, EnsemblesSplitAndJoin) {
+  auto single = [](const std::string& tag, float x) {
+    weights w;
+    for (const char* k : {"model", "split", "program_vocab"}) w.meta[k] = tag;
+    w.tensors["t"] = tensor{{1}, {x}};
+    return w;
+  };
+  std::vector<weights> two;
+  two.push_back(single("a", 1));
+  two.push_back(single("b", 2));
+  weights joined = make_ensemble(std::move(two));
+  EXPECT_EQ(joined.meta.at("ensemble"), "2");
+  EXPECT_EQ(joined.meta.at("model"), "a");
+  EXPECT_EQ(joined.tensors.at("m1.t").data, std::vector<float>{2});
+  // an ensemble and a single model together make three members, in order
+  std::vector<weights> all = ensemble_members(std::move(joined));
+  all.push_back(single("c", 3));
+  ASSERT_EQ(all.size(), 3u);
+  const weights three = make_ensemble(std::move(all));
+  auto back = ensemble_members(weights(three));
+  ASSERT_EQ(back.size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(back[k].tensors.at("t").data, std::vector<float>{static_cast<float>(k + 1)});
+    EXPECT_EQ(back[k].meta.at("split"), std::string(1, static_cast<char>('a' + k)));
+  }
+  EXPECT_EQ(ensemble_members(single("s", 5)).size(), 1u);
+  EXPECT_THROW(make_ensemble({}), error);
+  std::vector<weights> nested;
+  nested.push_back(three);
+  EXPECT_THROW(make_ensemble(std::move(nested)), error);
+  weights stray = three;
+  stray.tensors["m7.t"] = tensor{{1}, {0}};
+  EXPECT_THROW(ensemble_members(std::move(stray)), error);
+}
+
 TEST(Seq2seq, RejectsAModelWithAMissingTensor) {
   auto w = load_weights(dir + "/tiny.l2lw");
   w.tensors.erase("attn.weight");

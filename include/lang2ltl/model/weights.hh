@@ -4,7 +4,7 @@
 /// Model weights (model stage): named float32 tensors plus string metadata (configuration,
 /// vocabularies), in the project's own binary format (docs/formats/weights.md). Written by the
 /// libtorch trainer, read by the lean inference path. Entry points: `load_weights`,
-/// `parse_weights`, `serialize_weights`.
+/// `parse_weights`, `serialize_weights`, `ensemble_members`.
 
 #include <cstdint>
 #include <map>
@@ -54,5 +54,15 @@ weights load_weights(const std::string& path);
 
 /// Writes `serialize_weights(w)` to `path`; throws error{kind::io} on failure.
 void save_weights(const weights& w, const std::string& path);
+
+/// The members of an ensemble (metadata `ensemble` = K; member k's metadata and tensors under
+/// "m{k}.", docs/formats/weights.md), moved out of `w`; weights without `ensemble` are their
+/// own single member. Throws error{kind::model} on a bad size or a tensor of no member.
+std::vector<weights> ensemble_members(weights&& w);
+
+/// One ensemble of `members` (single models, in order); the top-level `model`, `split` and
+/// `program_vocab` repeat member 0's. Throws error{kind::model} when `members` is empty, holds
+/// an ensemble, or member 0 lacks one of those keys.
+weights make_ensemble(std::vector<weights> members);
 
 }  // namespace lang2ltl::model
