@@ -2,7 +2,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-foreach(stage core ltl automata maps planning model data nlp pipeline eval apps)
+foreach(stage core ltl automata maps planning model data nlp training pipeline eval apps)
   file(GLOB _tsrcs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${stage}/*_test.cc")
   if(_tsrcs)
     add_executable(test_${stage} ${_tsrcs})

@@ -10,6 +10,9 @@
 
 #include "lang2ltl/core/error.hh"
 #include "lang2ltl/data/synthetic.hh"
+#include "lang2ltl/ltl/parse.hh"
+#include "lang2ltl/ltl/recognize.hh"
+#include "lang2ltl/ltl/simplify.hh"
 
 namespace lang2ltl::training {
 
@@ -30,51 +33,6 @@ int slot_index(const std::string& t) { return std::stoi(t.substr(1)); }
 bool is_list_pattern(const std::string& p) {
   return p == "visit" || p == "sequenced_visit" || p == "ordered_visit" ||
          p == "strictly_ordered_visit" || p == "patrolling" || p == "global_avoidance";
-}
-
-// Rewrites a list-pattern example to k places when its places form one enumeration
-// ("@0 @1 and @2") in the program's order; returns false when it does not.
-bool list_variant(const pair_example& e, int k, pair_example& out) {
-  const auto& s = e.source;
-  std::vector<std::size_t> pos;
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    if (is_count(s[i])) return false;
-    if (s[i] == "both" || s[i] == "all" || s[i] == "each" || s[i] == "either" ||
-        s[i] == "neither" || s[i] == "every")
-      return false;
-    if (is_slot(s[i])) pos.push_back(i);
-  }
-  const int n = static_cast<int>(pos.size());
-  if (n != e.n || n < 1) return false;
-  for (int i = 0; i < n; ++i)
-    if (slot_index(s[pos[i]]) != i) return false;  // each place once, in order
-  // the program must list @0..@n-1 in order
-  std::vector<std::string> want{e.pattern};
-  for (int i = 0; i < n; ++i) want.push_back("@" + std::to_string(i));
-  want.emplace_back(";");
-  if (e.program != want) return false;
-  static const std::set<std::string> seps{"and", "or", "then", "also", "finally", "lastly", "nor"};
-  std::vector<std::string> last_sep;
-  for (int i = 0; i + 1 < n; ++i) {
-    std::vector<std::string> sep(s.begin() + static_cast<long>(pos[i]) + 1,
-                                 s.begin() + static_cast<long>(pos[i + 1]));
-    for (const auto& w : sep)
-      if (!seps.count(w)) return false;
-    if (i + 2 == n) last_sep = sep;
-  }
-  if (n == 1) last_sep = {e.pattern == "global_avoidance" ? "or" : "and"};
-  out = e;
-  out.n = k;
-  out.source.assign(s.begin(), s.begin() + static_cast<long>(pos.front()));
-  for (int i = 0; i < k; ++i) {
-    if (i + 1 == k && k > 1) out.source.insert(out.source.end(), last_sep.begin(), last_sep.end());
-    out.source.push_back("@" + std::to_string(i));
-  }
-  out.source.insert(out.source.end(), s.begin() + static_cast<long>(pos.back()) + 1, s.end());
-  out.program = {e.pattern};
-  for (int i = 0; i < k; ++i) out.program.push_back("@" + std::to_string(i));
-  out.program.emplace_back(";");
-  return true;
 }
 
 int num_slots(const std::vector<std::string>& toks) {
@@ -118,6 +76,158 @@ std::vector<std::string> words(std::string_view s) {
 
 }  // namespace
 
+bool list_variant(const pair_example& e, int k, pair_example& out) {
+  const auto& s = e.source;
+  std::vector<std::size_t> pos;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (is_count(s[i])) return false;
+    if (s[i] == "both" || s[i] == "all" || s[i] == "each" || s[i] == "either" ||
+        s[i] == "neither" || s[i] == "every")
+      return false;
+    if (is_slot(s[i])) pos.push_back(i);
+  }
+  const int n = static_cast<int>(pos.size());
+  if (n != e.n || n < 1) return false;
+  for (int i = 0; i < n; ++i)
+    if (slot_index(s[pos[i]]) != i) return false;  // each place once, in order
+  // the program must list @0..@n-1 in order
+  std::vector<std::string> want{e.pattern};
+  for (int i = 0; i < n; ++i) want.push_back("@" + std::to_string(i));
+  want.emplace_back(";");
+  if (e.program != want) return false;
+  static const std::set<std::string> seps{"and", "or", "then", "also", "finally", "lastly", "nor"};
+  std::vector<std::string> last_sep;
+  for (int i = 0; i + 1 < n; ++i) {
+    std::vector<std::string> sep(s.begin() + static_cast<long>(pos[i]) + 1,
+                                 s.begin() + static_cast<long>(pos[i + 1]));
+    for (const auto& w : sep)
+      if (!seps.count(w)) return false;
+    if (i + 2 == n) last_sep = sep;
+  }
+  if (n == 1) last_sep = {e.pattern == "global_avoidance" ? "or" : "and"};
+  out = e;
+  out.human = false;
+  out.n = k;
+  out.source.assign(s.begin(), s.begin() + static_cast<long>(pos.front()));
+  for (int i = 0; i < k; ++i) {
+    if (i + 1 == k && k > 1) out.source.insert(out.source.end(), last_sep.begin(), last_sep.end());
+    out.source.push_back("@" + std::to_string(i));
+  }
+  out.source.insert(out.source.end(), s.begin() + static_cast<long>(pos.back()) + 1, s.end());
+  out.program = {e.pattern};
+  for (int i = 0; i < k; ++i) out.program.push_back("@" + std::to_string(i));
+  out.program.emplace_back(";");
+  return true;
+}
+
+bool clause_variant(const pair_example& e, int k, pair_example& out) {
+  if (k < 2) return false;
+  const auto& s = e.source;
+  std::vector<std::size_t> pos;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (is_count(s[i])) return false;
+    if (s[i] == "both" || s[i] == "all" || s[i] == "each" || s[i] == "either" ||
+        s[i] == "neither" || s[i] == "every")
+      return false;
+    if (is_slot(s[i])) pos.push_back(i);
+  }
+  const int n = static_cast<int>(pos.size());
+  if (n != e.n || n < 2) return false;
+  for (int i = 0; i < n; ++i)
+    if (slot_index(s[pos[i]]) != i) return false;
+  std::vector<std::string> want{e.pattern};
+  for (int i = 0; i < n; ++i) want.push_back("@" + std::to_string(i));
+  want.emplace_back(";");
+  if (e.program != want) return false;
+  // clause i (1..n-1): the words after place i-1 up to and including place i
+  auto clause = [&](int i) {
+    return std::vector<std::string>(s.begin() + static_cast<long>(pos[i - 1]) + 1,
+                                    s.begin() + static_cast<long>(pos[i]) + 1);
+  };
+  static const std::set<std::string> closing{"finally", "lastly", "last", "eventually", "end"};
+  std::vector<std::string> repeat = clause(1);
+  if (n == 2)
+    for (const auto& w : repeat)
+      if (closing.count(w)) return false;  // the only clause closes the list
+  if (repeat.size() > 8) return false;
+  std::vector<std::vector<std::string>> clauses;  // the clauses of the variant, before the last
+  for (int i = 1; i + 1 < n && static_cast<int>(clauses.size()) + 2 < k; ++i) clauses.push_back(clause(i));
+  while (static_cast<int>(clauses.size()) + 2 < k) clauses.push_back(repeat);
+  clauses.push_back(clause(n - 1));
+  out = e;
+  out.human = false;
+  out.n = k;
+  out.source.assign(s.begin(), s.begin() + static_cast<long>(pos.front()) + 1);
+  for (std::size_t j = 0; j < clauses.size(); ++j) {
+    out.source.insert(out.source.end(), clauses[j].begin(), clauses[j].end() - 1);
+    out.source.push_back("@" + std::to_string(j + 1));
+  }
+  out.source.insert(out.source.end(), s.begin() + static_cast<long>(pos.back()) + 1, s.end());
+  out.program = {e.pattern};
+  for (int i = 0; i < k; ++i) out.program.push_back("@" + std::to_string(i));
+  out.program.emplace_back(";");
+  return true;
+}
+
+leak_guard::leak_guard(data::held_out held) : held_(std::move(held)) {
+  for (const auto& [name, n] : held_.pattern_n)
+    if (auto p = ltl::pattern_from_name(name)) held_pairs_.emplace_back(*p, n);
+  for (const auto& name : held_.pattern_types) {
+    const auto p = ltl::pattern_from_name(name);
+    if (!p) continue;
+    if (ltl::arity(*p).kind == ltl::arity_kind::counted) {
+      for (int n = 1; n <= nlp::max_counts; ++n) held_pairs_.emplace_back(*p, n);
+    } else {
+      held_pairs_.emplace_back(*p, 0);
+    }
+  }
+}
+
+bool leak_guard::leaks(const pair_example& e) {
+  if (held_pairs_.empty()) return false;
+  if (auto it = seen_.find(e.program); it != seen_.end() && e.counts.empty()) return it->second;
+  nlp::tokenized_command cmd;
+  cmd.tokens = e.source;
+  for (int i = 0; i < num_slots(e.program); ++i) cmd.letters.push_back(ltl::placeholder(static_cast<std::size_t>(i)));
+  cmd.counts = e.counts;
+  while (static_cast<int>(cmd.counts.size()) < num_counts(e.program)) cmd.counts.push_back(1);
+  const auto lbt = nlp::expand_program(e.program, cmd);
+  if (!lbt.ok()) throw error(error::kind::internal, "training program does not expand: " + lbt.message());
+  const auto parsed = ltl::parse_lbt(lbt.value);
+  if (!parsed.ok()) throw error(error::kind::internal, "training formula does not parse: " + lbt.value);
+  const ltl::formula f = parsed.value;
+  auto verdict = [&]() {
+    for (const auto& g : {f, ltl::simplify(f)})
+      for (const auto& instance : ltl::recognize_single(g))
+        if (held_.excludes(ltl::pattern_name(instance.p), instance.n)) return true;
+    const auto atoms = f.atomic_propositions();
+    std::vector<ltl::formula> props(atoms.begin(), atoms.end());
+    const std::size_t m = props.size();
+    for (const auto& [p, n] : held_pairs_) {
+      const auto a = ltl::arity(p);
+      const bool counted = a.kind == ltl::arity_kind::counted;
+      if (counted ? m != 1 : (m < a.min_props || (a.max_props && m > a.max_props) || (n && n != static_cast<int>(m))))
+        continue;
+      const bool symmetric = p == ltl::pattern::visit || p == ltl::pattern::patrolling ||
+                             p == ltl::pattern::global_avoidance;
+      if (!symmetric && m > 5) continue;
+      std::vector<ltl::formula> order = props;
+      std::sort(order.begin(), order.end());
+      do {
+        try {
+          if (checker_.are_equivalent(f, ltl::instantiate_formula(p, order, counted ? n : 0))) return true;
+        } catch (const error&) {
+          return true;  // too large to decide: kept out
+        }
+      } while (!symmetric && std::next_permutation(order.begin(), order.end()));
+    }
+    return false;
+  };
+  const bool v = verdict();
+  if (e.counts.empty()) seen_[e.program] = v;
+  return v;
+}
+
 corpus build_corpus(const std::string& data_dir, const corpus_options& o) {
   auto csv = data::parse_lifted_csv(read_file(data_dir + "/lang2ltl_lifted/symbolic_batch12_noperm.csv"));
   if (!csv.ok()) throw error(error::kind::input, "lifted CSV: " + csv.message());
@@ -142,7 +252,7 @@ corpus build_corpus(const std::string& data_dir, const corpus_options& o) {
       ++c.skipped_rows;
       continue;
     }
-    human.push_back({cmd.tokens, *prog, r.pattern_type, data::num_props(r)});
+    human.push_back({cmd.tokens, *prog, r.pattern_type, data::num_props(r), cmd.counts, true});
     human_row.push_back(i);
   }
   // validation: a seeded choice of distinct sentences (all rows with that source), kept out of
@@ -178,6 +288,7 @@ corpus build_corpus(const std::string& data_dir, const corpus_options& o) {
   }
 
   std::mt19937_64 rng(o.seed);
+  leak_guard guard(c.held);
   // list-length variants, never of a held-out (pattern, n) nor a held-out type
   if (o.style == nlp::target_style::macro) {
     for (const auto& e : human) {
@@ -190,7 +301,11 @@ corpus build_corpus(const std::string& data_dir, const corpus_options& o) {
                        e.pattern == "strictly_ordered_visit"))
           continue;
         pair_example v;
-        if (list_variant(e, k, v)) {
+        if (list_variant(e, k, v) || (o.clause_lists && clause_variant(e, k, v))) {
+          if (guard.leaks(v)) {
+            ++c.dropped_leaks;
+            continue;
+          }
           c.examples.push_back(std::move(v));
           ++c.synthetic;
         }
@@ -239,6 +354,12 @@ corpus build_corpus(const std::string& data_dir, const corpus_options& o) {
       auto bp = shifted(b.program, sa, ca, shared);
       e.program.insert(e.program.end(), bp.begin(), bp.end());
       e.pattern = a.pattern + (is_or ? "|" : "&") + b.pattern;
+      e.counts = a.counts;
+      e.counts.insert(e.counts.end(), b.counts.begin(), b.counts.end());
+      if (guard.leaks(e)) {
+        ++c.dropped_leaks;
+        continue;
+      }
       c.examples.push_back(std::move(e));
       ++c.synthetic;
     }
@@ -264,7 +385,12 @@ corpus build_corpus(const std::string& data_dir, const corpus_options& o) {
       if (cmd.tokens.empty() || cmd.tokens.size() > 80) continue;
       auto prog = nlp::program_for_formula(r.ltl, cmd, o.style, r.pattern_type);
       if (!prog || prog->size() > 80) continue;
-      c.examples.push_back({cmd.tokens, *prog, r.pattern_type, data::num_props(r)});
+      pair_example e{cmd.tokens, *prog, r.pattern_type, data::num_props(r), cmd.counts};
+      if (guard.leaks(e)) {
+        ++c.dropped_leaks;
+        continue;
+      }
+      c.examples.push_back(std::move(e));
       ++c.synthetic;
       ++c.grammar_synthetic;
     }

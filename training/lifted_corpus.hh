@@ -6,12 +6,15 @@
 /// (list lengths the split does not hold out, and/or compositions), and the source vocabulary.
 
 #include <cstdint>
+#include <map>
 #include <random>
 #include <string>
 #include <vector>
 
+#include "lang2ltl/automata/equivalence.hh"
 #include "lang2ltl/data/lifted_dataset.hh"
 #include "lang2ltl/data/splits.hh"
+#include "lang2ltl/ltl/patterns.hh"
 #include "lang2ltl/nlp/program.hh"
 #include "lang2ltl/nlp/tokenizer.hh"
 
@@ -23,6 +26,8 @@ struct pair_example {
   std::vector<std::string> program;  ///< without <s> / </s>
   std::string pattern;               ///< the pattern (or "a&b" / "a|b" for compositions)
   int n = 0;
+  std::vector<int> counts;           ///< the values of the count tokens #1, #2, ...
+  bool human = false;                ///< a row of the split's training set, as it is
 };
 
 struct corpus_options {
@@ -38,6 +43,10 @@ struct corpus_options {
   /// you visit a , go to b right after"), and that a choice starts with "either".
   double shared_places = 0.0;
   double either = 0.0;
+  /// List-length variants also of rows that name one place per clause ("go to a and then go
+  /// to b and then go to c" → two, four, ... places), not only of plain enumerations ("a , b
+  /// and c"): a pattern's phrasings then come with every list length the split allows.
+  bool clause_lists = false;
   /// Commands drawn from the project's English grammar (data::synthesizer), with the split's
   /// held-out (pattern, n) pairs and types excluded (data::exclude_held_out).
   int synthetic = 0;
@@ -58,8 +67,47 @@ struct corpus {
   std::size_t skipped_rows = 0;     ///< rows with no program (a letter missing from the text)
   std::size_t synthetic = 0;
   std::size_t grammar_synthetic = 0;  ///< of `synthetic`, drawn from data::synthesizer
+  /// Synthetic examples dropped because their formula is, as a whole, an instance of a held-out
+  /// (pattern, n) or type although their parts are not (`leak_guard`).
+  std::size_t dropped_leaks = 0;
   std::vector<data::lifted_example> validation;  ///< held-out human rows (options.validation)
   data::held_out held;              ///< what the split holds out (and synthetic data avoids)
+};
+
+/// The list-length variants of a list-pattern example (`visit @0 @1 @2 ;` and the other five
+/// list patterns), which give a pattern's human phrasings with other numbers of places. Both
+/// need every place named once, in the program's order, and no count or quantifier ("both",
+/// "all", "each", "either", "neither", "every"), and return false when the example is not of
+/// their shape.
+///
+/// An enumeration ("visit @0 @1 and @2 in any order", only "and" / "or" / "then" / ... between
+/// the places) becomes `k` >= 1 places, the last separator kept before the last place.
+bool list_variant(const pair_example& e, int k, pair_example& out);
+/// One place per clause ("go to @0 and then go to @1 and then go to @2 and finally go to @3"),
+/// `k` >= 2 places: fewer drop middle clauses, more repeat the first clause's words ("and then
+/// go to") before the last clause, so the opening and closing words stay. A two-place example
+/// whose only clause closes the list ("finally", "lastly", "eventually", ...) is refused.
+bool clause_variant(const pair_example& e, int k, pair_example& out);
+
+/// Whether a synthetic example's formula, as a whole, has the language of an instance of a
+/// (pattern, n) or a type the split holds out, although its parts do not: two training rows
+/// joined by "and" or "or" can make one held-out formula ("go to a" + "and" + "visit b" is
+/// visit(a, b); "visit a exactly once" + "or" + "never visit a" is "at most once"). Read first
+/// by ltl::recognize (on the formula and its simplification), then by language equivalence
+/// against the held-out instances over the example's own propositions, in every order (symmetric
+/// list patterns in one; orders are not tried beyond five propositions). Counts take the
+/// example's values (1 where it has none). Every synthetic example of `build_corpus` passes it.
+/// Not thread-safe (it owns a language checker).
+class leak_guard {
+ public:
+  explicit leak_guard(data::held_out held);
+  bool leaks(const pair_example& e);
+
+ private:
+  data::held_out held_;
+  std::vector<std::pair<ltl::pattern, int>> held_pairs_;  ///< n 0: any number of places
+  automata::language_checker checker_;
+  std::map<std::vector<std::string>, bool> seen_;  ///< program -> verdict
 };
 
 /// Builds the corpus from the shared data folder (`data_dir`: the folder holding

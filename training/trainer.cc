@@ -191,6 +191,7 @@ int train_lifted(const train_options& o, std::ostream& log) {
   co.short_parts = o.short_parts;
   co.shared_places = o.shared_places;
   co.either = o.either;
+  co.clause_lists = o.clause_lists;
   co.human_repeat = o.human_repeat;
   co.synthetic = o.synthetic;
   co.synthetic_composition_rate = o.synthetic_composition_rate;
@@ -212,7 +213,8 @@ int train_lifted(const train_options& o, std::ostream& log) {
   }
   log << "lifted corpus" << (o.split.empty() ? std::string(" (all human data)") : " (split " + o.split + ")")
       << ": " << corp.human_rows << " human rows (" << corp.skipped_rows << " skipped), "
-      << corp.synthetic << " synthetic (" << corp.grammar_synthetic << " from the grammar), "
+      << corp.synthetic << " synthetic (" << corp.grammar_synthetic << " from the grammar, "
+      << corp.dropped_leaks << " dropped as held-out instances), "
       << corp.validation.size() << " validation, " << ex.size() << " examples per epoch, vocabulary "
       << vocab.size() << "\n";
 
@@ -241,6 +243,7 @@ int train_lifted(const train_options& o, std::ostream& log) {
   if (o.short_parts > 0) meta["short_parts"] = std::to_string(o.short_parts);
   if (o.shared_places > 0) meta["shared_places"] = std::to_string(o.shared_places);
   if (o.either > 0) meta["either"] = std::to_string(o.either);
+  if (o.clause_lists) meta["clause_lists"] = "1";
   meta["human_repeat"] = std::to_string(o.human_repeat);
   meta["train_seconds"] = std::to_string(static_cast<int>(total_s));
   meta["source_vocab"] = join_lines(vocab.tokens());
@@ -280,6 +283,19 @@ int train_lifted(const train_options& o, std::ostream& log) {
     std::ofstream v(o.work_dir + "/validation.tsv");
     for (const auto& r : corp.validation)
       v << r.pattern_type << "\t" << data::num_props(r) << "\t" << r.utterance << "\t" << r.ltl << "\n";
+  }
+  {  // what the network is trained on, one example per line, for audits
+    std::ofstream cf(o.work_dir + "/corpus.tsv");
+    auto joined = [](const std::vector<std::string>& v) {
+      std::string s;
+      for (const auto& t : v) {
+        if (!s.empty()) s += ' ';
+        s += t;
+      }
+      return s;
+    };
+    for (const auto& e : corp.examples)
+      cf << e.pattern << "\t" << e.n << "\t" << joined(e.source) << "\t" << joined(e.program) << "\n";
   }
   const std::string ckpt = o.work_dir + "/checkpoint.pt";
   const std::string ckpt_meta = o.work_dir + "/checkpoint.txt";

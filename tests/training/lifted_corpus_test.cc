@@ -1,0 +1,198 @@
+// SPDX-License-Identifier: MIT
+// The lifted translator's training corpus: list-length variants, and the leak control of the
+// formula and type holdouts, checked against the held-out test formulas by language
+// equivalence (an oracle independent of the corpus's own syntactic guard).
+#include "training/lifted_corpus.hh"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "lang2ltl/automata/equivalence.hh"
+#include "lang2ltl/ltl/parse.hh"
+#include "lang2ltl/nlp/program.hh"
+
+namespace lang2ltl::training {
+namespace {
+
+std::vector<std::string> words(std::string_view s) {
+  std::vector<std::string> out;
+  std::istringstream in{std::string(s)};
+  for (std::string w; in >> w;) out.push_back(w);
+  return out;
+}
+
+pair_example example(std::string_view pattern, std::string_view source, std::string_view program) {
+  pair_example e;
+  e.pattern = pattern;
+  e.source = words(source);
+  e.program = words(program);
+  for (const auto& t : e.source) e.n += t[0] == '@';
+  return e;
+}
+
+std::string joined(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& t : v) {
+    if (!s.empty()) s += ' ';
+    s += t;
+  }
+  return s;
+}
+
+TEST(LiftedCorpus, ClauseVariantsKeepTheOpeningAndClosingWords) {
+  const auto e = example("sequenced_visit",
+                         "first go to @0 and then go to @1 and then go to @2 and finally go to @3",
+                         "sequenced_visit @0 @1 @2 @3 ;");
+  pair_example v;
+  ASSERT_TRUE(clause_variant(e, 2, v));
+  EXPECT_EQ(joined(v.source), "first go to @0 and finally go to @1");
+  EXPECT_EQ(joined(v.program), "sequenced_visit @0 @1 ;");
+  EXPECT_EQ(v.n, 2);
+  ASSERT_TRUE(clause_variant(e, 3, v));
+  EXPECT_EQ(joined(v.source), "first go to @0 and then go to @1 and finally go to @2");
+  ASSERT_TRUE(clause_variant(e, 6, v));
+  EXPECT_EQ(joined(v.source),
+            "first go to @0 and then go to @1 and then go to @2 and then go to @3 and then go to "
+            "@4 and finally go to @5");
+  EXPECT_EQ(joined(v.program), "sequenced_visit @0 @1 @2 @3 @4 @5 ;");
+  EXPECT_FALSE(clause_variant(e, 1, v));
+
+  // two places: the only clause repeats unless it closes the list
+  ASSERT_TRUE(clause_variant(example("visit", "reach @0 also walk to @1 please", "visit @0 @1 ;"), 3, v));
+  EXPECT_EQ(joined(v.source), "reach @0 also walk to @1 also walk to @2 please");
+  EXPECT_FALSE(clause_variant(example("sequenced_visit", "go to @0 and finally @1", "sequenced_visit @0 @1 ;"), 3, v));
+}
+
+TEST(LiftedCorpus, VariantsNeedEveryPlaceOnceInTheProgramsOrder) {
+  pair_example v;
+  // a place named twice
+  EXPECT_FALSE(clause_variant(example("strictly_ordered_visit", "go to @0 then @1 never return to @0",
+                                      "strictly_ordered_visit @0 @1 ;"), 3, v));
+  // the program lists the places in another order ("go to a after b")
+  EXPECT_FALSE(clause_variant(example("sequenced_visit", "go to @0 after you go to @1",
+                                      "sequenced_visit @1 @0 ;"), 3, v));
+  // a quantifier over the whole list
+  EXPECT_FALSE(clause_variant(example("visit", "go to @0 go to @1 and go to @2 all of them",
+                                      "visit @0 @1 @2 ;"), 4, v));
+  // a count
+  EXPECT_FALSE(clause_variant(example("visit", "go to @0 #1 times and go to @1", "visit @0 @1 ;"), 3, v));
+  // an enumeration is list_variant's: it also goes down to one place
+  const auto list = example("visit", "visit @0 @1 and @2 in any order", "visit @0 @1 @2 ;");
+  ASSERT_TRUE(list_variant(list, 1, v));
+  EXPECT_EQ(joined(v.source), "visit @0 in any order");
+  ASSERT_TRUE(list_variant(list, 4, v));
+  EXPECT_EQ(joined(v.source), "visit @0 @1 @2 and @3 in any order");
+  EXPECT_FALSE(list_variant(example("visit", "go to @0 and then go to @1", "visit @0 @1 ;"), 3, v));
+}
+
+TEST(LiftedCorpus, ACompositionThatIsAHeldOutFormulaLeaks) {
+  data::held_out h;
+  h.pattern_n = {{"visit", 2}, {"visit", 1}, {"ordered_visit", 2}};
+  leak_guard held(h);
+  auto composed = example("visit&visit", "go to @0 and also go to @1", "& visit @0 ; visit @1 ;");
+  EXPECT_TRUE(held.leaks(composed));  // visit(a, b)
+  auto same_place = example("visit&visit", "go to @0 and also go to @0", "& visit @0 ; visit @0 ;");
+  EXPECT_TRUE(held.leaks(same_place));  // F a
+  auto ordered = example("visit&past_avoidance", "go to @0 but not before @1", "& visit @0 ; U ! @0 @1");
+  EXPECT_TRUE(held.leaks(ordered));  // ordered_visit(b, a)
+  auto counted = example("visit&lower_restricted_avoidance", "go to @0 and go to @1 #1 times",
+                         "& visit @0 ; lower_restricted_avoidance @1 #1");
+  counted.counts = {1};
+  EXPECT_TRUE(held.leaks(counted));
+  counted.counts = {3};
+  EXPECT_FALSE(held.leaks(counted));
+  // read by language, not by shape: "exactly once, or never" is "at most once"
+  data::held_out types;
+  types.pattern_types = {"upper_restricted_avoidance"};
+  leak_guard by_type(types);
+  auto at_most_once = example("exact_restricted_avoidance|global_avoidance",
+                              "visit @0 exactly once or never visit @0",
+                              "| exact_restricted_avoidance @0 =1 global_avoidance @0 ;");
+  EXPECT_TRUE(by_type.leaks(at_most_once));
+  auto at_least_once = example("lower_restricted_avoidance|global_avoidance",
+                               "visit @0 at least once or never visit @0",
+                               "| lower_restricted_avoidance @0 =1 global_avoidance @0 ;");
+  EXPECT_FALSE(by_type.leaks(at_least_once));
+  auto avoid = example("visit&global_avoidance", "go to @0 and never go to @1", "& visit @0 ; global_avoidance @1 ;");
+  EXPECT_FALSE(held.leaks(avoid));
+  EXPECT_FALSE(leak_guard(data::held_out{}).leaks(composed));
+}
+
+// Every example of a holdout's corpus, read as a formula over a b c d h, against every formula of
+// the split's test rows on the same letters: none may have the same language.
+void expect_no_held_out_formula(const std::string& split, nlp::target_style style) {
+  const std::string data_dir = std::string(L2L_SHARED_DIR) + "/data";
+  corpus_options o;
+  o.split = split;
+  o.style = style;
+  o.compositions = 1500;
+  o.short_parts = 0.5;
+  o.shared_places = 0.3;
+  o.either = 0.5;
+  o.synthetic = 1500;
+  o.clause_lists = true;
+  const auto c = build_corpus(data_dir, o);
+  ASSERT_GT(c.synthetic, 2000u) << split;
+
+  std::ifstream gz(data_dir + "/lang2ltl_lifted/splits/" + split + ".test.tsv.gz", std::ios::binary);
+  std::stringstream bytes;
+  bytes << gz.rdbuf();
+  const auto test = data::parse_split_tsv(data::gunzip(bytes.str()));
+  ASSERT_TRUE(test.ok()) << test.message();
+  std::map<std::set<std::string>, std::set<std::string>> held_by_letters;
+  for (const auto& r : test.value) {
+    auto f = ltl::parse_lbt(r.ltl);
+    ASSERT_TRUE(f.ok()) << r.ltl;
+    std::set<std::string> letters;
+    for (const auto& w : words(r.ltl))
+      if (w.size() == 1 && std::islower(static_cast<unsigned char>(w[0]))) letters.insert(w);
+    held_by_letters[letters].insert(r.ltl);
+  }
+
+  automata::language_checker checker;
+  std::set<std::vector<std::string>> seen;
+  std::size_t compared = 0;
+  for (const auto& e : c.examples) {
+    if (e.human || !seen.insert(e.program).second) continue;  // the split's own rows are its training set
+    nlp::tokenized_command cmd;
+    int slots = 0;
+    for (const auto& t : e.program)
+      if (t[0] == '@') slots = std::max(slots, std::stoi(t.substr(1)) + 1);
+    if (slots > 5) continue;  // no held-out formula has more than five places
+    for (int i = 0; i < slots; ++i) cmd.letters.emplace_back(1, "abcdh"[i]);
+    cmd.counts = e.counts;
+    while (cmd.counts.size() < 8) cmd.counts.push_back(1);
+    const auto lbt = nlp::expand_program(e.program, cmd);
+    ASSERT_TRUE(lbt.ok()) << joined(e.program);
+    std::set<std::string> letters;
+    for (const auto& w : words(lbt.value))
+      if (w.size() == 1 && std::islower(static_cast<unsigned char>(w[0]))) letters.insert(w);
+    const auto it = held_by_letters.find(letters);
+    if (it == held_by_letters.end()) continue;
+    const auto f = ltl::parse_lbt(lbt.value).value;
+    for (const auto& h : it->second) {
+      ++compared;
+      ASSERT_FALSE(checker.are_equivalent(f, ltl::parse_lbt(h).value))
+          << split << ": the training example \"" << joined(e.source) << "\" (" << e.pattern
+          << ", " << lbt.value << ") is the held-out formula " << h;
+    }
+  }
+  EXPECT_GT(compared, 0u) << split;
+}
+
+TEST(LiftedCorpus, FormulaHoldoutsNeverTrainOnAHeldOutFormula) {
+  for (int fold = 0; fold < 5; ++fold)
+    expect_no_held_out_formula("ltl_formula_9_42_fold" + std::to_string(fold), nlp::target_style::macro);
+}
+
+TEST(LiftedCorpus, TypeHoldoutsNeverTrainOnAHeldOutFormula) {
+  for (int fold = 0; fold < 5; ++fold)
+    expect_no_held_out_formula("ltl_type_3_42_fold" + std::to_string(fold), nlp::target_style::raw);
+}
+
+}  // namespace
+}  // namespace lang2ltl::training
