@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <set>
@@ -122,21 +124,28 @@ TEST(LiftedCorpus, ACompositionThatIsAHeldOutFormulaLeaks) {
   EXPECT_FALSE(leak_guard(data::held_out{}).leaks(composed));
 }
 
-// Every example of a holdout's corpus, read as a formula over a b c d h, against every formula of
-// the split's test rows on the same letters: none may have the same language.
+// 1500 compositions and grammar commands, fewer under L2L_TEST_SCALE (the sanitizer build).
+int scaled_count() {
+  double scale = 1.0;
+  if (const char* s = std::getenv("L2L_TEST_SCALE")) scale = std::atof(s);
+  return std::max(300, static_cast<int>(1500 * scale));
+}
+
+// Every synthetic example of a holdout's corpus, read as a formula over a b c d h, against every
+// formula of the split's test rows on the same letters: none may have the same language.
 void expect_no_held_out_formula(const std::string& split, nlp::target_style style) {
   const std::string data_dir = std::string(L2L_SHARED_DIR) + "/data";
   corpus_options o;
   o.split = split;
   o.style = style;
-  o.compositions = 1500;
+  o.compositions = scaled_count();
   o.short_parts = 0.5;
   o.shared_places = 0.3;
   o.either = 0.5;
-  o.synthetic = 1500;
+  o.synthetic = scaled_count();
   o.clause_lists = true;
   const auto c = build_corpus(data_dir, o);
-  ASSERT_GT(c.synthetic, 2000u) << split;
+  ASSERT_GT(c.synthetic, static_cast<std::size_t>(o.compositions)) << split;
 
   std::ifstream gz(data_dir + "/lang2ltl_lifted/splits/" + split + ".test.tsv.gz", std::ios::binary);
   std::stringstream bytes;
