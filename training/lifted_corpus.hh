@@ -3,7 +3,8 @@
 /// \file
 /// The lifted translator's training corpus (training/, no libtorch): a split's human training
 /// rows as (source tokens, program) pairs, plus synthetic variants made from those rows only
-/// (list lengths the split does not hold out, and/or compositions), and the source vocabulary.
+/// (list lengths the split does not hold out, and/or compositions) and grammar commands, none
+/// of which may be a held-out formula (`leak_guard`), and the source vocabulary.
 
 #include <cstdint>
 #include <map>

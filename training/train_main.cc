@@ -212,6 +212,17 @@ int main(int argc, char** argv) {
       std::cerr << "wrote " << argv[2] << ": ensemble of " << tr.ensemble_size() << "\n";
       return 0;
     }
+    if (what == "member" && argc == 5) {
+      // member OUT IN K : member K (0-based) of ensemble IN as a file of its own
+      auto members = model::ensemble_members(model::load_weights(argv[3]));
+      const auto k = static_cast<std::size_t>(std::stoul(argv[4]));
+      if (k >= members.size())
+        throw std::invalid_argument(std::string(argv[3]) + " has " + std::to_string(members.size()) + " members");
+      model::save_weights(members[k], argv[2]);
+      (void)nlp::load_lifted_translator(argv[2]);  // checks it loads
+      std::cerr << "wrote " << argv[2] << ": member " << k << " of " << argv[3] << "\n";
+      return 0;
+    }
     if (what == "evalfile" && argc >= 4) {
       // evalfile MODEL FILE [BEAM]: FILE has PATTERN<TAB>N<TAB>UTTERANCE<TAB>LTL lines
       auto tr = nlp::load_lifted_translator(argv[2]);
