@@ -74,27 +74,41 @@ std::vector<std::string> words(std::string_view s) {
   return out;
 }
 
+// `pattern @0 .. @k-1 ;`
+std::vector<std::string> list_program(const std::string& pattern, int k) {
+  std::vector<std::string> p{pattern};
+  for (int i = 0; i < k; ++i) p.push_back("@" + std::to_string(i));
+  p.emplace_back(";");
+  return p;
+}
+
+// Where a list-pattern example names its places, when it names each once, in its program's
+// order (`pattern @0 .. @n-1 ;`), with no count or quantifier over the list; empty otherwise.
+std::vector<std::size_t> places_in_order(const pair_example& e) {
+  const auto& s = e.source;
+  std::vector<std::size_t> pos;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (is_count(s[i])) return {};
+    if (s[i] == "both" || s[i] == "all" || s[i] == "each" || s[i] == "either" ||
+        s[i] == "neither" || s[i] == "every")
+      return {};
+    if (is_slot(s[i])) pos.push_back(i);
+  }
+  const int n = static_cast<int>(pos.size());
+  if (n != e.n) return {};
+  for (int i = 0; i < n; ++i)
+    if (slot_index(s[pos[i]]) != i) return {};
+  if (e.program != list_program(e.pattern, n)) return {};
+  return pos;
+}
+
 }  // namespace
 
 bool list_variant(const pair_example& e, int k, pair_example& out) {
   const auto& s = e.source;
-  std::vector<std::size_t> pos;
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    if (is_count(s[i])) return false;
-    if (s[i] == "both" || s[i] == "all" || s[i] == "each" || s[i] == "either" ||
-        s[i] == "neither" || s[i] == "every")
-      return false;
-    if (is_slot(s[i])) pos.push_back(i);
-  }
+  const auto pos = places_in_order(e);
   const int n = static_cast<int>(pos.size());
-  if (n != e.n || n < 1) return false;
-  for (int i = 0; i < n; ++i)
-    if (slot_index(s[pos[i]]) != i) return false;  // each place once, in order
-  // the program must list @0..@n-1 in order
-  std::vector<std::string> want{e.pattern};
-  for (int i = 0; i < n; ++i) want.push_back("@" + std::to_string(i));
-  want.emplace_back(";");
-  if (e.program != want) return false;
+  if (n < 1) return false;
   static const std::set<std::string> seps{"and", "or", "then", "also", "finally", "lastly", "nor"};
   std::vector<std::string> last_sep;
   for (int i = 0; i + 1 < n; ++i) {
@@ -114,31 +128,16 @@ bool list_variant(const pair_example& e, int k, pair_example& out) {
     out.source.push_back("@" + std::to_string(i));
   }
   out.source.insert(out.source.end(), s.begin() + static_cast<long>(pos.back()) + 1, s.end());
-  out.program = {e.pattern};
-  for (int i = 0; i < k; ++i) out.program.push_back("@" + std::to_string(i));
-  out.program.emplace_back(";");
+  out.program = list_program(e.pattern, k);
   return true;
 }
 
 bool clause_variant(const pair_example& e, int k, pair_example& out) {
   if (k < 2) return false;
   const auto& s = e.source;
-  std::vector<std::size_t> pos;
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    if (is_count(s[i])) return false;
-    if (s[i] == "both" || s[i] == "all" || s[i] == "each" || s[i] == "either" ||
-        s[i] == "neither" || s[i] == "every")
-      return false;
-    if (is_slot(s[i])) pos.push_back(i);
-  }
+  const auto pos = places_in_order(e);
   const int n = static_cast<int>(pos.size());
-  if (n != e.n || n < 2) return false;
-  for (int i = 0; i < n; ++i)
-    if (slot_index(s[pos[i]]) != i) return false;
-  std::vector<std::string> want{e.pattern};
-  for (int i = 0; i < n; ++i) want.push_back("@" + std::to_string(i));
-  want.emplace_back(";");
-  if (e.program != want) return false;
+  if (n < 2) return false;
   // clause i (1..n-1): the words after place i-1 up to and including place i
   auto clause = [&](int i) {
     return std::vector<std::string>(s.begin() + static_cast<long>(pos[i - 1]) + 1,
@@ -163,9 +162,7 @@ bool clause_variant(const pair_example& e, int k, pair_example& out) {
     out.source.push_back("@" + std::to_string(j + 1));
   }
   out.source.insert(out.source.end(), s.begin() + static_cast<long>(pos.back()) + 1, s.end());
-  out.program = {e.pattern};
-  for (int i = 0; i < k; ++i) out.program.push_back("@" + std::to_string(i));
-  out.program.emplace_back(";");
+  out.program = list_program(e.pattern, k);
   return true;
 }
 
