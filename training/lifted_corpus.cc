@@ -286,6 +286,12 @@ corpus build_corpus(const std::string& data_dir, const corpus_options& o) {
 
   std::mt19937_64 rng(o.seed);
   leak_guard guard(c.held);
+  // a synthetic example is kept only if it is no held-out formula
+  auto admitted = [&](const pair_example& e) {
+    if (!guard.leaks(e)) return true;
+    ++c.dropped_leaks;
+    return false;
+  };
   // list-length variants, never of a held-out (pattern, n) nor a held-out type
   if (o.style == nlp::target_style::macro) {
     for (const auto& e : human) {
@@ -299,10 +305,7 @@ corpus build_corpus(const std::string& data_dir, const corpus_options& o) {
           continue;
         pair_example v;
         if (list_variant(e, k, v) || (o.clause_lists && clause_variant(e, k, v))) {
-          if (guard.leaks(v)) {
-            ++c.dropped_leaks;
-            continue;
-          }
+          if (!admitted(v)) continue;
           c.examples.push_back(std::move(v));
           ++c.synthetic;
         }
@@ -353,10 +356,7 @@ corpus build_corpus(const std::string& data_dir, const corpus_options& o) {
       e.pattern = a.pattern + (is_or ? "|" : "&") + b.pattern;
       e.counts = a.counts;
       e.counts.insert(e.counts.end(), b.counts.begin(), b.counts.end());
-      if (guard.leaks(e)) {
-        ++c.dropped_leaks;
-        continue;
-      }
+      if (!admitted(e)) continue;
       c.examples.push_back(std::move(e));
       ++c.synthetic;
     }
@@ -383,10 +383,7 @@ corpus build_corpus(const std::string& data_dir, const corpus_options& o) {
       auto prog = nlp::program_for_formula(r.ltl, cmd, o.style, r.pattern_type);
       if (!prog || prog->size() > 80) continue;
       pair_example e{cmd.tokens, *prog, r.pattern_type, data::num_props(r), cmd.counts};
-      if (guard.leaks(e)) {
-        ++c.dropped_leaks;
-        continue;
-      }
+      if (!admitted(e)) continue;
       c.examples.push_back(std::move(e));
       ++c.synthetic;
       ++c.grammar_synthetic;
