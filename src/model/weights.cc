@@ -214,7 +214,9 @@ weights make_ensemble(std::vector<weights> members) {
   for (std::size_t k = 0; k < members.size(); ++k) {
     if (members[k].meta.count("ensemble"))
       throw error(error::kind::model, "weights: an ensemble member is itself an ensemble");
-    const std::string pre = "m" + std::to_string(k) + ".";
+    std::string pre = "m";  // built by appends: GCC 12's -Wrestrict misfires on "m" + s + "."
+    pre += std::to_string(k);
+    pre += '.';
     for (auto& [key, v] : members[k].meta) out.meta[pre + key] = std::move(v);
     for (auto& [name, t] : members[k].tensors) out.tensors[pre + name] = std::move(t);
   }
