@@ -15,7 +15,7 @@ namespace {
 
 struct train_args {
   std::string split, out, work, data, fixture_dir, style = "macro";
-  bool resume = false, no_progress = false, clause_lists = false;
+  bool resume = false, no_progress = false, clause_lists = false, period_lists = false;
   int threads = 1, epochs = 8, batch = 64, compositions = 1000, repeat = 2;
   int synthetic = 10000, min_type = 120, validation = 0;
   float short_parts = 0, shared_places = 0, either = 0;
@@ -68,6 +68,10 @@ command add_train(CLI::App& root) {
   lifted->add_flag("--clause-lists", args->clause_lists,
                    "also vary the number of places of rows that name one place per clause (\"go to "
                    "a and then go to b\"), not only of plain lists (\"a , b and c\")");
+  lifted->add_flag("--period-lists", args->period_lists,
+                   "also vary the number of places of rows whose clauses each link two places of "
+                   "a chain (\"do not go to c until b is visited and do not go to b until a is "
+                   "visited\")");
   lifted->add_option("--repeat", args->repeat, "copies of each human row per epoch");
   lifted->add_option("--synthetic", args->synthetic,
                      "commands from the synthetic grammar (data/synthetic.hh), held-out material excluded");
@@ -109,6 +113,7 @@ command add_train(CLI::App& root) {
     o.shared_places = args->shared_places;
     o.either = args->either;
     o.clause_lists = args->clause_lists;
+    o.period_lists = args->period_lists;
     o.human_repeat = args->repeat;
     o.synthetic = args->synthetic;
     o.min_type_examples = args->min_type;

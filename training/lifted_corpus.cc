@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -166,6 +167,152 @@ bool clause_variant(const pair_example& e, int k, pair_example& out) {
   return true;
 }
 
+namespace {
+
+// A sentence as slot values (-1: a word) beside its words.
+struct sentence {
+  std::vector<std::string> words;  // "@" for a slot
+  std::vector<int> slots;
+};
+
+sentence as_sentence(const std::vector<std::string>& toks) {
+  sentence s;
+  for (const auto& t : toks) {
+    s.words.push_back(is_slot(t) ? "@" : t);
+    s.slots.push_back(is_slot(t) ? slot_index(t) : -1);
+  }
+  return s;
+}
+
+// The longest run of clauses that each link two consecutive places of a chain, the next clause
+// the same words with both places one further ("do not go to @0 until @1 is visited and | do
+// not go to @1 until @2 is visited and | ..."): period p covers tokens [start + p * length, ...)
+// and names places first + p and first + p + 1 (in either order).
+struct chain_periods {
+  std::size_t start = 0, length = 0;
+  int count = 0;     // periods that name both their places
+  int complete = 0;  // of those, the ones with all their tokens (the last may lack a separator)
+  int first = 0;     // the chain's first place
+};
+
+std::optional<chain_periods> find_chain(const sentence& s) {
+  const std::size_t size = s.words.size();
+  std::optional<chain_periods> best;
+  std::size_t best_cover = 0;
+  for (std::size_t len = 3; 2 * len <= size + 1; ++len) {
+    for (std::size_t st = 0; st + len < size; ++st) {
+      std::vector<std::size_t> offs;  // the period's slot offsets
+      for (std::size_t i = st; i < st + len; ++i)
+        if (s.slots[i] >= 0) offs.push_back(i - st);
+      if (offs.size() != 2) continue;
+      const int v1 = s.slots[st + offs[0]], v2 = s.slots[st + offs[1]];
+      if (std::abs(v1 - v2) != 1) continue;
+      std::size_t r = 0;  // tokens beyond the first period that repeat the one before
+      while (st + len + r < size) {
+        const std::size_t i = st + r, j = i + len;
+        const bool same = s.slots[i] < 0 ? s.slots[j] < 0 && s.words[i] == s.words[j]
+                                         : s.slots[j] == s.slots[i] + 1;
+        if (!same) break;
+        ++r;
+      }
+      const int complete = static_cast<int>(r / len) + 1;
+      const int count = complete + (r % len > offs[1] ? 1 : 0);
+      if (count < 2 || len + r <= best_cover) continue;
+      best_cover = len + r;
+      best = chain_periods{st, len, count, complete, std::min(v1, v2)};
+    }
+  }
+  return best;
+}
+
+// The list program's places in order, when it is `pattern` + each place once + `;`.
+std::optional<std::vector<int>> list_places(const pair_example& e) {
+  const auto& p = e.program;
+  if (p.size() < 3 || p.back() != ";") return std::nullopt;
+  std::vector<int> out;
+  std::set<int> seen;
+  for (std::size_t i = 1; i + 1 < p.size(); ++i) {
+    if (!is_slot(p[i]) || !seen.insert(slot_index(p[i])).second) return std::nullopt;
+    out.push_back(slot_index(p[i]));
+  }
+  return out;
+}
+
+// One place fewer (`grow` false: the chain's second place, its two clauses merged into one) or
+// more (a new place after the chain's first, its clause written twice) in a chain sentence,
+// and the same change to the program's list; false when the example is no such sentence.
+bool change_chain(sentence& s, std::vector<int>& list, bool grow) {
+  const auto c = find_chain(s);
+  if (!c) return false;
+  const int w0 = c->first, w1 = c->first + 1;
+  // the chain must run through the list in order or against it
+  auto at = [&](int place) {
+    return static_cast<int>(std::find(list.begin(), list.end(), place) - list.begin());
+  };
+  const int n = static_cast<int>(list.size());
+  const int step = at(w1) - at(w0);
+  if (std::abs(step) != 1) return false;
+  for (int q = 0; q <= c->count; ++q)
+    if (at(w0 + q) >= n || at(w0 + q) - at(w0) != q * step) return false;
+  const auto first = s.words.begin() + static_cast<long>(c->start);
+  const auto first_slots = s.slots.begin() + static_cast<long>(c->start);
+  const auto len = static_cast<long>(c->length);
+  if (!grow) {
+    // the second place may be named in periods 0 and 1 only
+    if (std::count(s.slots.begin(), s.slots.end(), w1) != 2) return false;
+    for (long i = len; i < 2 * len && c->start + static_cast<std::size_t>(i) < s.slots.size(); ++i)
+      if (first_slots[i] == w1) first_slots[i] = w0;
+    s.words.erase(first, first + len);
+    s.slots.erase(first_slots, first_slots + len);
+    list.erase(list.begin() + at(w1));
+    return true;
+  }
+  if (c->complete < 1) return false;
+  const int fresh = 1 << 20;
+  std::vector<std::string> words(first, first + len);
+  std::vector<int> a(first_slots, first_slots + len), b = a;
+  std::replace(a.begin(), a.end(), w1, fresh);  // w0 .. new
+  std::replace(b.begin(), b.end(), w0, fresh);  // new .. w1
+  s.words.insert(first, words.begin(), words.end());
+  s.slots.erase(first_slots, first_slots + len);
+  a.insert(a.end(), b.begin(), b.end());
+  s.slots.insert(s.slots.begin() + static_cast<long>(c->start), a.begin(), a.end());
+  list.insert(list.begin() + std::max(at(w0), at(w1)), fresh);
+  return true;
+}
+
+}  // namespace
+
+bool period_variant(const pair_example& e, int k, pair_example& out) {
+  const auto places = list_places(e);
+  if (!places || k < 2 || k == e.n || static_cast<int>(places->size()) != e.n) return false;
+  for (const auto& t : e.source)
+    if (is_count(t)) return false;
+  sentence s = as_sentence(e.source);
+  std::vector<int> list = *places;
+  while (static_cast<int>(list.size()) != k) {
+    if (!change_chain(s, list, static_cast<int>(list.size()) < k)) return false;
+    // slots renumbered by first mention, as the tokenizer numbers them
+    std::map<int, int> renumber;
+    for (int v : s.slots)
+      if (v >= 0 && !renumber.count(v)) renumber.emplace(v, static_cast<int>(renumber.size()));
+    if (renumber.size() != list.size()) return false;
+    for (int& v : s.slots)
+      if (v >= 0) v = renumber.at(v);
+    for (int& v : list) v = renumber.at(v);
+  }
+  out = e;
+  out.human = false;
+  out.n = k;
+  out.source.clear();
+  for (std::size_t i = 0; i < s.words.size(); ++i)
+    out.source.push_back(s.slots[i] < 0 ? s.words[i] : "@" + std::to_string(s.slots[i]));
+  out.program = {e.pattern};
+  for (int v : list) out.program.push_back("@" + std::to_string(v));
+  out.program.emplace_back(";");
+  return true;
+}
+
 leak_guard::leak_guard(data::held_out held) : held_(std::move(held)) {
   for (const auto& [name, n] : held_.pattern_n)
     if (auto p = ltl::pattern_from_name(name)) held_pairs_.emplace_back(*p, n);
@@ -304,7 +451,8 @@ corpus build_corpus(const std::string& data_dir, const corpus_options& o) {
                        e.pattern == "strictly_ordered_visit"))
           continue;
         pair_example v;
-        if (list_variant(e, k, v) || (o.clause_lists && clause_variant(e, k, v))) {
+        if (list_variant(e, k, v) || (o.clause_lists && clause_variant(e, k, v)) ||
+            (o.period_lists && period_variant(e, k, v))) {
           if (!admitted(v)) continue;
           c.examples.push_back(std::move(v));
           ++c.synthetic;

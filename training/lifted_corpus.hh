@@ -48,6 +48,10 @@ struct corpus_options {
   /// to b and then go to c" → two, four, ... places), not only of plain enumerations ("a , b
   /// and c"): a pattern's phrasings then come with every list length the split allows.
   bool clause_lists = false;
+  /// List-length variants also of rows whose clauses each link two consecutive places of a
+  /// chain ("do not go to c until b is visited and do not go to b until a is visited"): the
+  /// ordered family's phrasings, with a place taken out or put in (`period_variant`).
+  bool period_lists = false;
   /// Commands drawn from the project's English grammar (data::synthesizer), with the split's
   /// held-out (pattern, n) pairs and types excluded (data::exclude_held_out).
   int synthetic = 0;
@@ -89,6 +93,15 @@ bool list_variant(const pair_example& e, int k, pair_example& out);
 /// go to") before the last clause, so the opening and closing words stay. A two-place example
 /// whose only clause closes the list ("finally", "lastly", "eventually", ...) is refused.
 bool clause_variant(const pair_example& e, int k, pair_example& out);
+/// A chain of clauses, each linking two consecutive places with the same words, the next clause
+/// naming both one place further ("do not go to @0 until @1 is visited and do not go to @1
+/// until @2 is visited and make sure you visit @0"; the ordered family's usual phrasing, which
+/// names places twice and so is neither an enumeration nor one place per clause), `k` >= 2
+/// places: fewer merge the first two clauses of the chain into one, dropping the place they
+/// share ("do not go to @0 until @1 is visited and make sure you visit @0"), more write the
+/// first clause twice with a new place between. The program must list each place once, and the
+/// chain must run through the list in order or against it; counts are refused.
+bool period_variant(const pair_example& e, int k, pair_example& out);
 
 /// Whether a synthetic example's formula, as a whole, has the language of an instance of a
 /// (pattern, n) or a type the split holds out, although its parts do not: two training rows

@@ -37,6 +37,7 @@ struct train_options {
   float shared_places = 0.0f;    ///< chance its second part names a place of the first
   float either = 0.0f;           ///< chance a choice composition starts with "either"
   bool clause_lists = false;     ///< list-length variants of one-place-per-clause rows too
+  bool period_lists = false;     ///< and of rows whose clauses each link two chained places
   int human_repeat = 2;          ///< each human row appears this many times per epoch
   int synthetic = 10000;         ///< commands from data::synthesizer (held-out material excluded)
   float synthetic_composition_rate = 0.25f;  ///< share of those that are compositions

@@ -192,6 +192,7 @@ int train_lifted(const train_options& o, std::ostream& log) {
   co.shared_places = o.shared_places;
   co.either = o.either;
   co.clause_lists = o.clause_lists;
+  co.period_lists = o.period_lists;
   co.human_repeat = o.human_repeat;
   co.synthetic = o.synthetic;
   co.synthetic_composition_rate = o.synthetic_composition_rate;
@@ -244,6 +245,7 @@ int train_lifted(const train_options& o, std::ostream& log) {
   if (o.shared_places > 0) meta["shared_places"] = std::to_string(o.shared_places);
   if (o.either > 0) meta["either"] = std::to_string(o.either);
   if (o.clause_lists) meta["clause_lists"] = "1";
+  if (o.period_lists) meta["period_lists"] = "1";
   meta["human_repeat"] = std::to_string(o.human_repeat);
   meta["train_seconds"] = std::to_string(static_cast<int>(total_s));
   meta["source_vocab"] = join_lines(vocab.tokens());

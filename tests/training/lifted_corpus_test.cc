@@ -32,7 +32,10 @@ pair_example example(std::string_view pattern, std::string_view source, std::str
   e.pattern = pattern;
   e.source = words(source);
   e.program = words(program);
-  for (const auto& t : e.source) e.n += t[0] == '@';
+  std::set<std::string> places;  // distinct, as the dataset's props
+  for (const auto& t : e.source)
+    if (t[0] == '@') places.insert(t);
+  e.n = static_cast<int>(places.size());
   return e;
 }
 
@@ -91,6 +94,53 @@ TEST(LiftedCorpus, VariantsNeedEveryPlaceOnceInTheProgramsOrder) {
   EXPECT_FALSE(list_variant(example("visit", "go to @0 and then go to @1", "visit @0 @1 ;"), 3, v));
 }
 
+TEST(LiftedCorpus, PeriodVariantsTakeAChainedPlaceOutOrPutOneIn) {
+  // "do not go to c until you visit b and do not go to b until you visit a and make sure you
+  // visit c": c = @0, b = @1, a = @2, the order a b c
+  const auto e = example("ordered_visit",
+                         "do not go to @0 until you visit @1 and do not go to @1 until you visit "
+                         "@2 and make sure you visit @0",
+                         "ordered_visit @2 @1 @0 ;");
+  pair_example v;
+  ASSERT_TRUE(period_variant(e, 2, v));
+  EXPECT_EQ(joined(v.source), "do not go to @0 until you visit @1 and make sure you visit @0");
+  EXPECT_EQ(joined(v.program), "ordered_visit @1 @0 ;");
+  EXPECT_EQ(v.n, 2);
+  EXPECT_FALSE(v.human);
+  ASSERT_TRUE(period_variant(e, 4, v));
+  EXPECT_EQ(joined(v.source),
+            "do not go to @0 until you visit @1 and do not go to @1 until you visit @2 and do not "
+            "go to @2 until you visit @3 and make sure you visit @0");
+  EXPECT_EQ(joined(v.program), "ordered_visit @3 @2 @1 @0 ;");
+  ASSERT_TRUE(period_variant(e, 5, v));
+  EXPECT_EQ(joined(v.program), "ordered_visit @4 @3 @2 @1 @0 ;");
+
+  // the chain after an opening clause that names its first place, in the list's order, the
+  // last clause without "and"
+  const auto f = example("strictly_ordered_visit",
+                         "visit @0 first and do not go to @1 before @0 and do not go to @2 before "
+                         "@1 never return to a place",
+                         "strictly_ordered_visit @0 @1 @2 ;");
+  ASSERT_TRUE(period_variant(f, 2, v));
+  EXPECT_EQ(joined(v.source), "visit @0 first and do not go to @1 before @0 never return to a place");
+  EXPECT_EQ(joined(v.program), "strictly_ordered_visit @0 @1 ;");
+  ASSERT_TRUE(period_variant(f, 4, v));
+  EXPECT_EQ(joined(v.source),
+            "visit @0 first and do not go to @1 before @0 and do not go to @2 before @1 and do "
+            "not go to @3 before @2 never return to a place");
+  EXPECT_EQ(joined(v.program), "strictly_ordered_visit @0 @1 @2 @3 ;");
+
+  // no chain: one place per clause, a chain against the program's order, a count
+  EXPECT_FALSE(period_variant(example("sequenced_visit", "go to @0 then go to @1 then go to @2",
+                                      "sequenced_visit @0 @1 @2 ;"), 4, v));
+  EXPECT_FALSE(period_variant(example("ordered_visit",
+                                      "do not go to @0 until @1 and do not go to @1 until @2",
+                                      "ordered_visit @0 @2 @1 ;"), 4, v));
+  EXPECT_FALSE(period_variant(example("ordered_visit",
+                                      "do not go to @0 until @1 and do not go to @1 until @2 #1 times",
+                                      "ordered_visit @2 @1 @0 ;"), 4, v));
+}
+
 TEST(LiftedCorpus, ACompositionThatIsAHeldOutFormulaLeaks) {
   data::held_out h;
   h.pattern_n = {{"visit", 2}, {"visit", 1}, {"ordered_visit", 2}};
@@ -144,6 +194,7 @@ void expect_no_held_out_formula(const std::string& split, nlp::target_style styl
   o.either = 0.5;
   o.synthetic = scaled_count();
   o.clause_lists = true;
+  o.period_lists = true;
   const auto c = build_corpus(data_dir, o);
   ASSERT_GT(c.synthetic, static_cast<std::size_t>(o.compositions)) << split;
 
