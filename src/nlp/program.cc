@@ -456,10 +456,34 @@ struct formula_matcher {
     return std::nullopt;
   }
 
-  std::optional<std::string> count_token(int c) const {
+  // The command's count token for c.
+  std::optional<std::string> offered(int c) const {
     for (std::size_t i = 0; i < cmd.counts.size(); ++i)
       if (cmd.counts[i] == c) return "#" + std::to_string(i + 1);
+    return std::nullopt;
+  }
+  // The command's count token for c, else a literal.
+  std::optional<std::string> count_token(int c) const {
+    if (auto t = offered(c)) return t;
     if (c >= 1 && c <= 5) return "=" + std::to_string(c);
+    return std::nullopt;
+  }
+
+  // A count one off the command's number, written with that number's token so that the program
+  // holds for any number ("not N or more times" is at most N - 1: `! lower @0 #1`; "more than N
+  // times" is at least N + 1: one more visit before `lower @0 #1`), where the count itself is
+  // not offered.
+  std::optional<std::vector<std::string>> off_by_one(std::size_t pi, const std::string& slot,
+                                                     int c) const {
+    if (offered(c)) return std::nullopt;
+    const std::string lower{patterns_[13]};
+    if (pi == 12) {  // upper_restricted_avoidance c = ! lower_restricted_avoidance c + 1
+      if (auto t = offered(c + 1)) return std::vector<std::string>{"!", lower, slot, *t};
+    } else if (pi == 13 && c >= 2) {
+      if (auto t = offered(c - 1))
+        return std::vector<std::string>{"F", "&", slot, "U", slot, "&", "!", slot, "U", "!",
+                                        slot, lower, slot, *t};
+    }
     return std::nullopt;
   }
 
@@ -516,6 +540,7 @@ struct formula_matcher {
         }
         if (k == macro_kind::list) prog.emplace_back(";");
         if (k == macro_kind::count) {
+          if (auto shifted = off_by_one(pi, prog[1], c)) return shifted;
           auto ct = count_token(c);
           if (!ct) break;
           prog.push_back(*ct);

@@ -79,7 +79,20 @@ TEST(Program, EveryHumanRowHasAMacroProgramThatExpandsBackExactly) {
         continue;
       }
       if (style == target_style::macro) {
-        EXPECT_EQ(prog->front(), r.pattern_type) << r.utterance;
+        // the row's pattern is the program's macro (after the raw operators that shift a count
+        // by one: "not two or more times" is `! lower_restricted_avoidance @0 #1`)
+        auto macro = std::find_if(prog->begin(), prog->end(), [](const std::string& t) {
+          return std::find(pattern_names().begin(), pattern_names().end(), t) !=
+                 pattern_names().end();
+        });
+        ASSERT_NE(macro, prog->end()) << r.utterance;
+        if (macro != prog->begin()) {
+          EXPECT_EQ(*macro, "lower_restricted_avoidance") << r.utterance;
+          EXPECT_TRUE(r.pattern_type == "upper_restricted_avoidance" ||
+                      r.pattern_type == "lower_restricted_avoidance") << r.utterance;
+        } else {
+          EXPECT_EQ(*macro, r.pattern_type) << r.utterance;
+        }
       }
       auto back = expand_program(*prog, cmd);
       ASSERT_TRUE(back.ok()) << back.message();
@@ -106,6 +119,34 @@ TEST(Program, CountsComeFromTheCommand) {
   ASSERT_TRUE(f.ok());
   std::vector<std::string> b{"b"};
   EXPECT_EQ(f.value, expand_pattern("lower_restricted_avoidance", b, 12));
+}
+
+TEST(Program, ACountOneOffTheCommandsNumberKeepsItsToken) {
+  // "not 8 or more times" is at most 7: the program names the command's 8, not a literal 7
+  auto cmd = tokenize_lifted("you can not visit b 8 or more times");
+  std::vector<std::string> b{"b"};
+  auto prog = program_for_formula(expand_pattern("upper_restricted_avoidance", b, 7), cmd,
+                                  target_style::macro, "upper_restricted_avoidance");
+  ASSERT_TRUE(prog);
+  EXPECT_EQ(*prog, split("! lower_restricted_avoidance @0 #1"));
+  auto back = expand_program(*prog, cmd);
+  ASSERT_TRUE(back.ok());
+  EXPECT_EQ(back.value, expand_pattern("upper_restricted_avoidance", b, 7));
+  // "more than 9 times" is at least 10: one visit more before lower_restricted_avoidance #1
+  cmd = tokenize_lifted("visit b more than 9 times");
+  prog = program_for_formula(expand_pattern("lower_restricted_avoidance", b, 10), cmd,
+                             target_style::macro, "lower_restricted_avoidance");
+  ASSERT_TRUE(prog);
+  EXPECT_EQ(*prog, split("F & @0 U @0 & ! @0 U ! @0 lower_restricted_avoidance @0 #1"));
+  back = expand_program(*prog, cmd);
+  ASSERT_TRUE(back.ok());
+  EXPECT_EQ(back.value, expand_pattern("lower_restricted_avoidance", b, 10));
+  // the count itself offered: the macro takes it as it is
+  cmd = tokenize_lifted("never visit b more than 7 times");
+  prog = program_for_formula(expand_pattern("upper_restricted_avoidance", b, 7), cmd,
+                             target_style::macro, "upper_restricted_avoidance");
+  ASSERT_TRUE(prog);
+  EXPECT_EQ(*prog, split("upper_restricted_avoidance @0 #1"));
 }
 
 TEST(Program, CoverageAdmitsOnlyProgramsUsingEverySlot) {

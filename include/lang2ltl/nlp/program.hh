@@ -91,7 +91,12 @@ enum class target_style : std::uint8_t {
 
 /// The program for a gold LBT formula over the command's letters, or nothing when the formula
 /// uses a letter the command does not mention or a count it cannot express. `hint` (a pattern
-/// name) is tried first when several macros fit a subformula (e.g. `F a`).
+/// name) is tried first when several macros fit a subformula (e.g. `F a`). A restricted
+/// avoidance whose count the command does not name but whose count plus or minus one it does
+/// keeps that number's token: "you can not visit a 8 or more times" (at most 7) is
+/// `! lower_restricted_avoidance @0 #1`, "visit a more than 9 times" (at least 10) is one more
+/// visit, `F & @0 U @0 & ! @0 U ! @0`, before `lower_restricted_avoidance @0 #1`, so that the
+/// translation holds for any number, not only those a literal (`=1` .. `=5`) can write.
 std::optional<std::vector<std::string>> program_for_formula(std::string_view ltl,
                                                             const tokenized_command& cmd,
                                                             target_style style,
