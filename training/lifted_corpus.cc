@@ -191,7 +191,6 @@ sentence as_sentence(const std::vector<std::string>& toks) {
 struct chain_periods {
   std::size_t start = 0, length = 0;
   int count = 0;     // periods that name both their places
-  int complete = 0;  // of those, the ones with all their tokens (the last may lack a separator)
   int first = 0;     // the chain's first place
 };
 
@@ -215,11 +214,12 @@ std::optional<chain_periods> find_chain(const sentence& s) {
         if (!same) break;
         ++r;
       }
-      const int complete = static_cast<int>(r / len) + 1;
-      const int count = complete + (r % len > offs[1] ? 1 : 0);
+      // periods with all their tokens, and a last one without its separator that still names
+      // both places
+      const int count = static_cast<int>(r / len) + 1 + (r % len > offs[1] ? 1 : 0);
       if (count < 2 || len + r <= best_cover) continue;
       best_cover = len + r;
-      best = chain_periods{st, len, count, complete, std::min(v1, v2)};
+      best = chain_periods{st, len, count, std::min(v1, v2)};
     }
   }
   return best;
@@ -267,8 +267,7 @@ bool change_chain(sentence& s, std::vector<int>& list, bool grow) {
     list.erase(list.begin() + at(w1));
     return true;
   }
-  if (c->complete < 1) return false;
-  const int fresh = 1 << 20;
+  const int fresh = 1 << 20;  // renumbered by the caller
   std::vector<std::string> words(first, first + len);
   std::vector<int> a(first_slots, first_slots + len), b = a;
   std::replace(a.begin(), a.end(), w1, fresh);  // w0 .. new
