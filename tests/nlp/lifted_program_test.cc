@@ -122,31 +122,28 @@ TEST(Program, CountsComeFromTheCommand) {
 }
 
 TEST(Program, ACountOneOffTheCommandsNumberKeepsItsToken) {
+  const std::vector<std::string> b{"b"};
+  // The target of `pattern`(b, count) for `command`, which must expand back to the formula.
+  auto target = [&](std::string_view command, std::string_view pattern, int count) {
+    const auto cmd = tokenize_lifted(command);
+    const auto ltl = expand_pattern(pattern, b, count);
+    auto prog = program_for_formula(ltl, cmd, target_style::macro, pattern);
+    if (!prog) return std::string("(none)");
+    auto back = expand_program(*prog, cmd);
+    EXPECT_TRUE(back.ok() && back.value == ltl) << command;
+    std::string out;
+    for (const auto& t : *prog) out += (out.empty() ? "" : " ") + t;
+    return out;
+  };
   // "not 8 or more times" is at most 7: the program names the command's 8, not a literal 7
-  auto cmd = tokenize_lifted("you can not visit b 8 or more times");
-  std::vector<std::string> b{"b"};
-  auto prog = program_for_formula(expand_pattern("upper_restricted_avoidance", b, 7), cmd,
-                                  target_style::macro, "upper_restricted_avoidance");
-  ASSERT_TRUE(prog);
-  EXPECT_EQ(*prog, split("! lower_restricted_avoidance @0 #1"));
-  auto back = expand_program(*prog, cmd);
-  ASSERT_TRUE(back.ok());
-  EXPECT_EQ(back.value, expand_pattern("upper_restricted_avoidance", b, 7));
+  EXPECT_EQ(target("you can not visit b 8 or more times", "upper_restricted_avoidance", 7),
+            "! lower_restricted_avoidance @0 #1");
   // "more than 9 times" is at least 10: one visit more before lower_restricted_avoidance #1
-  cmd = tokenize_lifted("visit b more than 9 times");
-  prog = program_for_formula(expand_pattern("lower_restricted_avoidance", b, 10), cmd,
-                             target_style::macro, "lower_restricted_avoidance");
-  ASSERT_TRUE(prog);
-  EXPECT_EQ(*prog, split("F & @0 U @0 & ! @0 U ! @0 lower_restricted_avoidance @0 #1"));
-  back = expand_program(*prog, cmd);
-  ASSERT_TRUE(back.ok());
-  EXPECT_EQ(back.value, expand_pattern("lower_restricted_avoidance", b, 10));
+  EXPECT_EQ(target("visit b more than 9 times", "lower_restricted_avoidance", 10),
+            "F & @0 U @0 & ! @0 U ! @0 lower_restricted_avoidance @0 #1");
   // the count itself offered: the macro takes it as it is
-  cmd = tokenize_lifted("never visit b more than 7 times");
-  prog = program_for_formula(expand_pattern("upper_restricted_avoidance", b, 7), cmd,
-                             target_style::macro, "upper_restricted_avoidance");
-  ASSERT_TRUE(prog);
-  EXPECT_EQ(*prog, split("upper_restricted_avoidance @0 #1"));
+  EXPECT_EQ(target("never visit b more than 7 times", "upper_restricted_avoidance", 7),
+            "upper_restricted_avoidance @0 #1");
 }
 
 TEST(Program, CoverageAdmitsOnlyProgramsUsingEverySlot) {
