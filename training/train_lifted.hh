@@ -38,6 +38,9 @@ struct train_options {
   float either = 0.0f;           ///< chance a choice composition starts with "either"
   bool clause_lists = false;     ///< list-length variants of one-place-per-clause rows too
   bool period_lists = false;     ///< and of rows whose clauses each link two chained places
+  /// Targets whose falling place lists are written rising behind nlp::reversed_token
+  /// (nlp::mark_reversed_lists).
+  bool reversed_lists = false;
   int human_repeat = 2;          ///< each human row appears this many times per epoch
   int synthetic = 10000;         ///< commands from data::synthesizer (held-out material excluded)
   float synthetic_composition_rate = 0.25f;  ///< share of those that are compositions

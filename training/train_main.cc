@@ -272,6 +272,7 @@ int main(int argc, char** argv) {
         if (k == "either") { o.either = std::stof(a.substr(eq + 1)); continue; }
         if (k == "clause_lists") { o.clause_lists = std::stoi(a.substr(eq + 1)) != 0; continue; }
         if (k == "period_lists") { o.period_lists = std::stoi(a.substr(eq + 1)) != 0; continue; }
+        if (k == "reversed_lists") { o.reversed_lists = std::stoi(a.substr(eq + 1)) != 0; continue; }
         if (k == "label_smoothing") { o.label_smoothing = std::stof(a.substr(eq + 1)); continue; }
         if (k == "dropout") { o.dropout = std::stof(a.substr(eq + 1)); continue; }
         if (k == "word_dropout") { o.word_dropout = std::stof(a.substr(eq + 1)); continue; }

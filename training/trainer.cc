@@ -199,6 +199,8 @@ int train_lifted(const train_options& o, std::ostream& log) {
   co.min_type_examples = o.min_type_examples;
   co.validation = o.validation;
   auto corp = build_corpus(o.data_dir, co);
+  if (o.reversed_lists)
+    for (auto& e : corp.examples) e.program = nlp::mark_reversed_lists(e.program);
   auto vocab = build_vocabulary(corp);
   const auto first_word = static_cast<std::int64_t>(2 + nlp::max_slots + nlp::max_counts);
   std::vector<encoded_example> ex;
@@ -246,6 +248,7 @@ int train_lifted(const train_options& o, std::ostream& log) {
   if (o.either > 0) meta["either"] = std::to_string(o.either);
   if (o.clause_lists) meta["clause_lists"] = "1";
   if (o.period_lists) meta["period_lists"] = "1";
+  if (o.reversed_lists) meta["reversed_lists"] = "1";
   meta["human_repeat"] = std::to_string(o.human_repeat);
   meta["train_seconds"] = std::to_string(static_cast<int>(total_s));
   meta["source_vocab"] = join_lines(vocab.tokens());

@@ -30,8 +30,11 @@ vocabulary source_vocab(const model::weights& w) {
       throw error(error::kind::model, "weights: source vocabulary size differs from vocab_in");
     auto out = lines(w.meta_at("program_vocab"));
     auto mine = program_tokens();
-    if (!std::equal(out.begin(), out.end(), mine.begin(), mine.end()))
+    // a model may predate tokens appended since: it then never writes them
+    if (out.size() > mine.size() || !std::equal(out.begin(), out.end(), mine.begin()))
       throw error(error::kind::model, "weights: the model's program vocabulary is not this build's");
+    if (static_cast<int>(out.size()) != w.meta_int("vocab_out"))
+      throw error(error::kind::model, "weights: program vocabulary size differs from vocab_out");
     return v;
   } catch (const std::invalid_argument& e) {
     throw error(error::kind::model, std::string("weights: ") + e.what());

@@ -42,7 +42,7 @@ struct token_table {
   std::vector<std::string_view> views;
   std::map<std::string, std::int32_t, std::less<>> ids;
   std::int32_t first_op = 0, first_binary = 0, first_slot = 0, first_count = 0,
-               first_literal = 0, list_end = 0, first_macro = 0;
+               first_literal = 0, list_end = 0, first_macro = 0, reversed = 0;
 
   token_table() {
     storage = {"<pad>", "<s>", "</s>"};
@@ -60,6 +60,8 @@ struct token_table {
     storage.emplace_back(";");
     first_macro = static_cast<std::int32_t>(storage.size());
     for (auto p : patterns_) storage.emplace_back(p);
+    reversed = static_cast<std::int32_t>(storage.size());  // appended: older models stay valid
+    storage.emplace_back(reversed_token);
     for (std::size_t i = 0; i < storage.size(); ++i) {
       ids.emplace(storage[i], static_cast<std::int32_t>(i));
     }
@@ -269,12 +271,15 @@ bool program_grammar::allowed_by_types(std::int32_t tok) const {
     case need::list:
       // a place the list still needs never lengthens the completion; an extra one does
       if (is_slot) return top.have < top.min || length_ + 1 + min_completion(stack_) <= max_length_;
+      // `reversed` opens a list and makes it need two places
+      if (tok == t.reversed)
+        return top.have == 0 && !top.reversed && length_ + 2 + min_completion(stack_) <= max_length_;
       return tok == t.list_end && top.have >= top.min;
     case need::expr:
       if (is_slot) return true;
       if (tok < t.first_binary) delta = 0;                         // unary: expr -> expr
       else if (tok < t.first_slot) delta = 1;                      // binary: expr -> expr expr
-      else if (tok >= t.first_macro) {
+      else if (tok >= t.first_macro && tok < t.reversed) {
         delta = 1;  // every macro needs at least two more tokens (list: place + ';')
       } else {
         return false;
@@ -304,7 +309,11 @@ void program_grammar::advance(std::int32_t tok) {
     case need::slot:
     case need::count: return;
     case need::list:
-      if (tok != t.list_end) {
+      if (tok == t.reversed) {
+        top.reversed = true;
+        top.min = 2;
+        stack_.push_back(top);
+      } else if (tok != t.list_end) {
         ++top.have;
         stack_.push_back(top);
       }
@@ -381,10 +390,14 @@ struct expander {
     int count = 0;
     auto k = kind_of(pi);
     if (k == macro_kind::list) {
+      const bool reversed = pos < prog.size() && prog[pos] == reversed_token;
+      if (reversed) ++pos;
       while (pos < prog.size() && is_slot(prog[pos])) props.push_back(letter(prog[pos++]));
       if (pos >= prog.size() || prog[pos] != ";") return fail = "macro list without ';'", false;
       ++pos;
       if (props.empty()) return fail = "macro without places", false;
+      if (reversed && props.size() < 2) return fail = "a reversed list of one place", false;
+      if (reversed) std::reverse(props.begin(), props.end());
     } else {
       int want = k == macro_kind::pair ? 2 : 1;
       for (int i = 0; i < want; ++i) {
@@ -604,6 +617,31 @@ std::optional<std::vector<std::string>> program_for_formula(std::string_view ltl
   if (m.subtree_end(0) != m.toks.size()) return std::nullopt;
   std::vector<std::string> out;
   if (!m.convert(0, m.toks.size(), out)) return std::nullopt;
+  return out;
+}
+
+std::vector<std::string> mark_reversed_lists(std::span<const std::string> program) {
+  std::vector<std::string> out;
+  out.reserve(program.size() + 2);
+  auto slot = [](const std::string& t) {
+    return t.size() >= 2 && t[0] == '@' ? std::stoi(t.substr(1)) : -1;
+  };
+  for (std::size_t i = 0; i < program.size(); ++i) {
+    out.push_back(program[i]);
+    const auto pi = std::find(patterns_.begin(), patterns_.end(), program[i]) - patterns_.begin();
+    if (pi >= static_cast<long>(patterns_.size()) || kind_of(static_cast<std::size_t>(pi)) != macro_kind::list)
+      continue;
+    std::size_t end = i + 1;
+    while (end < program.size() && slot(program[end]) >= 0) ++end;
+    if (end >= program.size() || program[end] != ";" || end - i < 3) continue;  // two places at least
+    bool falling = true;
+    for (std::size_t k = i + 2; k < end; ++k) falling = falling && slot(program[k]) < slot(program[k - 1]);
+    if (!falling) continue;
+    out.emplace_back(reversed_token);
+    for (std::size_t k = end; k-- > i + 1;) out.push_back(program[k]);
+    out.emplace_back(";");
+    i = end;
+  }
   return out;
 }
 

@@ -69,7 +69,7 @@ TEST(Program, EveryHumanRowHasAMacroProgramThatExpandsBackExactly) {
       read(std::string(L2L_SHARED_DIR) + "/data/lang2ltl_lifted/symbolic_batch12_noperm.csv"));
   ASSERT_TRUE(rows.ok()) << rows.message();
   ASSERT_GT(rows.value.size(), 1000u);
-  int failed = 0;
+  int failed = 0, reversed = 0;
   for (const auto& r : rows.value) {
     auto cmd = tokenize_lifted(r.utterance);
     for (auto style : {target_style::macro, target_style::raw}) {
@@ -94,22 +94,55 @@ TEST(Program, EveryHumanRowHasAMacroProgramThatExpandsBackExactly) {
           EXPECT_EQ(*macro, r.pattern_type) << r.utterance;
         }
       }
-      auto back = expand_program(*prog, cmd);
-      ASSERT_TRUE(back.ok()) << back.message();
-      EXPECT_EQ(back.value, r.ltl) << r.utterance;
-      // the grammar accepts every gold program
-      program_grammar g(static_cast<int>(cmd.letters.size()),
-                        static_cast<int>(cmd.counts.size()), 256);
-      for (const auto& t : *prog) {
-        auto id = program_token_id(t);
-        ASSERT_TRUE(g.allows(id)) << t << " in " << r.utterance;
-        g.push(id);
+      // the program and its reversed-list form expand back, and the grammar accepts both
+      const auto marked = mark_reversed_lists(*prog);
+      if (marked != *prog) ++reversed;
+      for (const auto& p : {*prog, marked}) {
+        auto back = expand_program(p, cmd);
+        ASSERT_TRUE(back.ok()) << back.message();
+        EXPECT_EQ(back.value, r.ltl) << r.utterance;
+        program_grammar g(static_cast<int>(cmd.letters.size()),
+                          static_cast<int>(cmd.counts.size()), 256);
+        for (const auto& t : p) {
+          auto id = program_token_id(t);
+          ASSERT_TRUE(g.allows(id)) << t << " in " << r.utterance;
+          g.push(id);
+        }
+        EXPECT_TRUE(g.complete());
+        EXPECT_TRUE(g.allows(program_eos));
       }
-      EXPECT_TRUE(g.complete());
-      EXPECT_TRUE(g.allows(program_eos));
     }
   }
   EXPECT_LE(failed, 10);  // rows whose formula names a letter the utterance does not
+  EXPECT_GT(reversed, 20);  // chains told against their order ("c , but only after b ...")
+}
+
+TEST(Program, AReversedListIsWrittenInMentionOrder) {
+  // "visit a only after b , and b only after c" is ordered_visit(c, b, a)
+  const auto cmd = tokenize_lifted("visit a only after b , and b only after c");
+  const auto plain = split("ordered_visit @2 @1 @0 ;");
+  const auto marked = mark_reversed_lists(plain);
+  EXPECT_EQ(marked, split("ordered_visit reversed @0 @1 @2 ;"));
+  const std::vector<std::string> cba{"c", "b", "a"};
+  EXPECT_EQ(expand_program(marked, cmd).value, expand_pattern("ordered_visit", cba));
+  // only strictly falling lists of two or more places, inside compositions too
+  EXPECT_EQ(mark_reversed_lists(split("& visit @0 ; ordered_visit @1 @0 @2 ;")),
+            split("& visit @0 ; ordered_visit @1 @0 @2 ;"));
+  EXPECT_EQ(mark_reversed_lists(split("& patrolling @2 @0 ; G ! @1")),
+            split("& patrolling reversed @0 @2 ; G ! @1"));
+  // the grammar: `reversed` opens a list only, once, and the list then needs two places
+  program_grammar g(3, 0);
+  EXPECT_FALSE(g.allows(program_token_id(reversed_token)));
+  g.push(program_token_id("ordered_visit"));
+  ASSERT_TRUE(g.allows(program_token_id(reversed_token)));
+  g.push(program_token_id(reversed_token));
+  EXPECT_FALSE(g.allows(program_token_id(reversed_token)));
+  g.push(program_token_id("@0"));
+  EXPECT_FALSE(g.allows(program_token_id(";")));
+  EXPECT_FALSE(g.allows(program_token_id(reversed_token)));
+  g.push(program_token_id("@1"));
+  EXPECT_TRUE(g.allows(program_token_id(";")));
+  EXPECT_FALSE(expand_program(split("ordered_visit reversed @0 ;"), cmd).ok());
 }
 
 TEST(Program, CountsComeFromTheCommand) {

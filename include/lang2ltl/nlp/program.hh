@@ -20,8 +20,15 @@
 namespace lang2ltl::nlp {
 
 /// The fixed output vocabulary, in id order: <pad> <s> </s>, the operators, @0..@15, #1..#8,
-/// =1..=5 (literal counts), ";" (end of a macro's place list), then the 15 macro names.
+/// =1..=5 (literal counts), ";" (end of a macro's place list), the 15 macro names, then
+/// `reversed_token`. A model trained before that last token was added knows every token but it
+/// and still loads (its program vocabulary is a prefix of this one).
 std::span<const std::string_view> program_tokens() noexcept;
+
+/// Opens a macro's place list that is written in mention order but means the reverse order:
+/// `ordered_visit reversed @0 @1 @2 ;` is `ordered_visit @2 @1 @0 ;` ("go to @0, but only after
+/// @1, and that only after @2"). A reversed list has at least two places.
+inline constexpr std::string_view reversed_token = "reversed";
 
 /// Id of a program token; -1 if it is not one.
 std::int32_t program_token_id(std::string_view token) noexcept;
@@ -64,6 +71,7 @@ class program_grammar {
     need what;
     int have = 0;  // places so far (list)
     int min = 0;   // least places (list)
+    bool reversed = false;  // the list opened with `reversed_token`
   };
   int min_completion(const std::vector<frame>& st) const;
   bool allowed_by_types(std::int32_t token) const;
@@ -101,5 +109,11 @@ std::optional<std::vector<std::string>> program_for_formula(std::string_view ltl
                                                             const tokenized_command& cmd,
                                                             target_style style,
                                                             std::string_view hint = {});
+
+/// The same program with every macro place list of two or more places whose slots fall
+/// strictly (`@3 @2 @0`) written in rising order behind `reversed_token`; it expands to the same
+/// formula. A target style for chains told against their order: the network then writes a list
+/// the same way at every length and in either direction, and only decides the direction.
+std::vector<std::string> mark_reversed_lists(std::span<const std::string> program);
 
 }  // namespace lang2ltl::nlp
