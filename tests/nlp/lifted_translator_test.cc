@@ -77,6 +77,34 @@ TEST(LiftedTranslator, EnsembleOfTwinsDecodesLikeOneMember) {
   EXPECT_THROW(lifted_translator{bad}, error);
 }
 
+// A model's program vocabulary may be a prefix of this build's (tokens appended later, such as
+// `reversed_token`, it never writes); any other vocabulary is refused.
+TEST(LiftedTranslator, ProgramVocabularyMayPredateAppendedTokens) {
+  const auto& one = shipped().weights();
+  const int v = one.meta_int("vocab_out");
+  // `one` with its program vocabulary cut to its first `keep` tokens and `extra` appended
+  auto with_vocab = [&](int keep, const std::string& extra) {
+    auto w = std::make_shared<model::weights>(one);
+    std::string vocab;
+    for (int i = 0; i < keep; ++i) vocab += std::string(program_tokens()[static_cast<std::size_t>(i)]) + "\n";
+    const int size = keep + (extra.empty() ? 0 : 1);
+    if (!extra.empty()) vocab += extra + "\n";
+    w->meta["program_vocab"] = vocab;
+    w->meta["vocab_out"] = std::to_string(size);
+    for (const char* name : {"dec.embedding", "out.weight", "out.bias"}) {
+      auto& t = w->tensors.at(name);
+      const auto row = t.numel() / t.shape[0];
+      t.data.resize(static_cast<std::size_t>(size * row), 0.f);
+      t.shape[0] = size;
+    }
+    return w;
+  };
+  const lifted_translator older(with_vocab(v - 1, ""));
+  EXPECT_EQ(older.translate_lifted("visit a"), "F a");
+  EXPECT_THROW(lifted_translator{with_vocab(static_cast<int>(program_tokens().size()), "bogus")}, error);
+  EXPECT_THROW(lifted_translator{with_vocab(v - 1, "bogus")}, error);  // not this build's token
+}
+
 // The baked-in map of unknown words (metadata oov_map) reads a word as its mapped known word.
 TEST(LiftedTranslator, OovMapReadsUnknownWordsAsKnownOnes) {
   auto w = std::make_shared<model::weights>(shipped().weights());
