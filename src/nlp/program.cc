@@ -273,7 +273,8 @@ bool program_grammar::allowed_by_types(std::int32_t tok) const {
       if (is_slot) return top.have < top.min || length_ + 1 + min_completion(stack_) <= max_length_;
       // `reversed` opens a list and makes it need two places
       if (tok == t.reversed)
-        return top.have == 0 && !top.reversed && length_ + 2 + min_completion(stack_) <= max_length_;
+        return top.have == 0 && !top.reversed
+               && length_ + 2 + min_completion(stack_) <= max_length_;
       return tok == t.list_end && top.have >= top.min;
     case need::expr:
       if (is_slot) return true;
@@ -629,14 +630,18 @@ std::vector<std::string> mark_reversed_lists(std::span<const std::string> progra
   for (std::size_t i = 0; i < program.size(); ++i) {
     out.push_back(program[i]);
     const auto pi = std::find(patterns_.begin(), patterns_.end(), program[i]) - patterns_.begin();
-    if (pi >= static_cast<long>(patterns_.size()) || kind_of(static_cast<std::size_t>(pi)) != macro_kind::list)
+    if (pi >= static_cast<long>(patterns_.size())
+        || kind_of(static_cast<std::size_t>(pi)) != macro_kind::list)
       continue;
     std::size_t end = i + 1;
     while (end < program.size() && slot(program[end]) >= 0) ++end;
-    if (end >= program.size() || program[end] != ";" || end - i < 3) continue;  // two places at least
+    if (end >= program.size() || program[end] != ";" || end - i < 3)
+      continue;  // two places at least
     bool falling = true;
-    for (std::size_t k = i + 2; k < end; ++k) falling = falling && slot(program[k]) < slot(program[k - 1]);
-    if (!falling) continue;
+    for (std::size_t k = i + 2; k < end; ++k)
+      falling = falling && slot(program[k]) < slot(program[k - 1]);
+    if (!falling)
+      continue;
     out.emplace_back(reversed_token);
     for (std::size_t k = end; k-- > i + 1;) out.push_back(program[k]);
     out.emplace_back(";");

@@ -86,9 +86,11 @@ TEST(LiftedTranslator, ProgramVocabularyMayPredateAppendedTokens) {
   auto with_vocab = [&](int keep, const std::string& extra) {
     auto w = std::make_shared<model::weights>(one);
     std::string vocab;
-    for (int i = 0; i < keep; ++i) vocab += std::string(program_tokens()[static_cast<std::size_t>(i)]) + "\n";
+    for (int i = 0; i < keep; ++i)
+      vocab += std::string(program_tokens()[static_cast<std::size_t>(i)]) + "\n";
     const int size = keep + (extra.empty() ? 0 : 1);
-    if (!extra.empty()) vocab += extra + "\n";
+    if (!extra.empty())
+      vocab += extra + "\n";
     w->meta["program_vocab"] = vocab;
     w->meta["vocab_out"] = std::to_string(size);
     for (const char* name : {"dec.embedding", "out.weight", "out.bias"}) {
@@ -101,7 +103,8 @@ TEST(LiftedTranslator, ProgramVocabularyMayPredateAppendedTokens) {
   };
   const lifted_translator older(with_vocab(v - 1, ""));
   EXPECT_EQ(older.translate_lifted("visit a"), "F a");
-  EXPECT_THROW(lifted_translator{with_vocab(static_cast<int>(program_tokens().size()), "bogus")}, error);
+  EXPECT_THROW(lifted_translator{with_vocab(static_cast<int>(program_tokens().size()), "bogus")},
+               error);
   EXPECT_THROW(lifted_translator{with_vocab(v - 1, "bogus")}, error);  // not this build's token
 }
 
