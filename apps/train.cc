@@ -15,7 +15,8 @@ namespace {
 
 struct train_args {
   std::string split, out, work, data, fixture_dir, style = "macro";
-  bool resume = false, no_progress = false, clause_lists = false, period_lists = false;
+  bool resume = false, no_progress = false, clause_lists = false, period_lists = false,
+       reversed_lists = false;
   int threads = 1, epochs = 8, batch = 64, compositions = 1000, repeat = 2;
   int synthetic = 10000, min_type = 120, validation = 0;
   float short_parts = 0, shared_places = 0, either = 0;
@@ -72,6 +73,9 @@ command add_train(CLI::App& root) {
                    "also vary the number of places of rows whose clauses each link two places of "
                    "a chain (\"do not go to c until b is visited and do not go to b until a is "
                    "visited\")");
+  lifted->add_flag("--reversed-lists", args->reversed_lists,
+                   "write each place list that runs against the order of mention in mention "
+                   "order behind `reversed` (the formula-fold models' targets)");
   lifted->add_option("--repeat", args->repeat, "copies of each human row per epoch");
   lifted->add_option("--synthetic", args->synthetic,
                      "commands from the synthetic grammar (data/synthetic.hh), held-out material excluded");
@@ -114,6 +118,7 @@ command add_train(CLI::App& root) {
     o.either = args->either;
     o.clause_lists = args->clause_lists;
     o.period_lists = args->period_lists;
+    o.reversed_lists = args->reversed_lists;
     o.human_repeat = args->repeat;
     o.synthetic = args->synthetic;
     o.min_type_examples = args->min_type;
