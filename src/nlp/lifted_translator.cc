@@ -80,10 +80,22 @@ std::int32_t lifted_translator::member::source_id(const std::string& token) cons
 
 lifted_translator::lifted_translator(std::shared_ptr<const model::weights> w) {
   for (auto& part : split_members(std::move(w))) members_.emplace_back(std::move(part));
+  check_members();
 }
 
 lifted_translator::lifted_translator(model::weights&& w) {
   for (auto& part : split_members(std::move(w))) members_.emplace_back(std::move(part));
+  check_members();
+}
+
+// Members are decoded together, so they must write the same program tokens: a member trained
+// before a token was appended cannot join one trained after.
+void lifted_translator::check_members() const {
+  for (const auto& m : members_)
+    if (m.net.config().vocab_out != members_.front().net.config().vocab_out)
+      throw error(error::kind::model,
+                  "weights: the ensemble's members differ in program vocabulary (trained with "
+                  "builds of different program tokens)");
 }
 
 lifted_translation lifted_translator::translate(std::string_view command,

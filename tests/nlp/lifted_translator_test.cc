@@ -106,6 +106,9 @@ TEST(LiftedTranslator, ProgramVocabularyMayPredateAppendedTokens) {
   EXPECT_THROW(lifted_translator{with_vocab(static_cast<int>(program_tokens().size()), "bogus")},
                error);
   EXPECT_THROW(lifted_translator{with_vocab(v - 1, "bogus")}, error);  // not this build's token
+  // members decoded together must write the same tokens
+  std::vector<model::weights> mixed{one, *with_vocab(v - 1, "")};
+  EXPECT_THROW(lifted_translator{model::make_ensemble(std::move(mixed))}, error);
 }
 
 // The baked-in map of unknown words (metadata oov_map) reads a word as its mapped known word.

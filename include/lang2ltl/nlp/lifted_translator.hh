@@ -66,6 +66,7 @@ class lifted_translator {
     explicit member(std::shared_ptr<const model::weights> weights);
     std::int32_t source_id(const std::string& token) const;
   };
+  void check_members() const;
   std::vector<member> members_;
 };
 
