@@ -56,9 +56,6 @@ struct tracking_iterator {
   friend bool operator==(const tracking_iterator& a, const tracking_iterator& b) {
     return a.p == b.p;
   }
-  friend bool operator!=(const tracking_iterator& a, const tracking_iterator& b) {
-    return a.p != b.p;
-  }
 };
 
 class dom_builder {
