@@ -146,8 +146,9 @@ gnode parse_template(std::string_view s) { return template_parser(s).parse(); }
 /// How a form may be wrapped and joined: `imp` a plain imperative ("could you X", "you must
 /// X"); `neg` an imperative that only takes "please"-like wrappers (negated, or after a
 /// subordinate clause); `decl` a full sentence ("note that X"); `ger` a gerund phrase (after
-/// "while"); `wout` a phrase after "without".
-enum class tag : std::uint8_t { imp, neg, decl, ger, wout };
+/// "while"); `wout` a phrase after "without"; `ell` a count that leaves out its place, said
+/// of the place the first part names ("visit a at least twice , but at most four times").
+enum class tag : std::uint8_t { imp, neg, decl, ger, wout, ell };
 
 struct form_spec {
   tag t;
@@ -392,6 +393,9 @@ const std::vector<pattern_forms>& pattern_table() {
            {tag::neg, 1, 1, "never (return to|go back to|revisit) $1 (once you have left it|"
                             "after leaving it|after your first visit)"},
            {tag::decl, 1, any, "(make|pay) no more than @visits to $1"},
+           {tag::ell, 1, any, "(at most|no more than|not more than|up to|a maximum of) @times"},
+           {tag::ell, 1, any, "(never|not) more than @times"},
+           {tag::ell, 1, any, "@times (at the most|tops|or fewer)"},
        }},
       {pattern::lower_restricted_avoidance,
        {
@@ -406,10 +410,13 @@ const std::vector<pattern_forms>& pattern_table() {
            {tag::decl, 2, any, "you <cannot> <cv> $1 fewer than @times"},
            {tag::decl, 1, any, "$1 (must|has to|should) be visited (at least|no fewer than) "
                                "@times"},
+           {tag::ell, 1, any, "(at least|no fewer than|not less than|a minimum of) @times"},
+           {tag::ell, 1, any, "@times or more"},
        }},
       {pattern::exact_restricted_avoidance,
        {
            {tag::imp, 1, any, "<cv> $1 (exactly|precisely) @times"},
+           {tag::ell, 1, any, "(exactly|precisely) @times"},
            {tag::imp, 1, any, "<cv> $1 @times , (no more , no less|no more and no fewer|not "
                               "more and not less|neither more nor less|no more and no less)"},
            {tag::imp, 1, any, "<cv> $1 on exactly @occ"},
@@ -543,13 +550,13 @@ const char* const k_number_words[] = {
 // ---- composition connectors ---------------------------------------------------------------
 
 // A and B: "A" and "B" stand for the parts; "G" for B's gerund form, "W" for its "without"
-// phrase.
+// phrase, "E" for its count said without the place (of A's one place).
 struct connector {
   const char* text;
   int parts;
   char op;        // '&', '|', or 'm' (A & (B | C))
   bool b_restrictive = false;  // only when the last part is an avoidance
-  char needs = 0;              // 'G' / 'W': the last part must have that form
+  char needs = 0;              // 'G' / 'W' / 'E': the last part must have that form
 };
 
 const connector k_connectors[] = {
@@ -565,6 +572,9 @@ const connector k_connectors[] = {
     {"A while G", 2, '&', false, 'G'},
     {"A , all while G", 2, '&', false, 'G'},
     {"A without W", 2, '&', false, 'W'},
+    {"A , but E", 2, '&', false, 'E'},
+    {"A but E", 2, '&', false, 'E'},
+    {"A and E", 2, '&', false, 'E'},
     {"either A , or B", 2, '|'},
     {"either A or B", 2, '|'},
     {"A . alternatively , B", 2, '|'},
@@ -597,7 +607,7 @@ int composition_weight(pattern p) {
   }
 }
 
-int connector_weight(const connector& c) { return c.op == '&' ? 3 : 1; }
+int connector_weight(const connector& c) { return c.op == '&' && c.needs != 'E' ? 3 : 1; }
 
 // Tasks that are over once a finite sequence of visits is done.
 bool ends_when_done(pattern p) {
@@ -1161,6 +1171,9 @@ struct synthesizer::impl {
           if (last && c.b_restrictive && !is_restrictive(p)) continue;
           if (last && c.needs == 'G' && g.eligible(p, 1, {tag::ger}).empty()) continue;
           if (last && c.needs == 'W' && g.eligible(p, 1, {tag::wout}).empty()) continue;
+          if (last && c.needs == 'E' && g.eligible(p, 1, {tag::ell}).empty()) continue;
+          // the count of a place the first part visits ("go to a , but at most twice")
+          if (i == 0 && c.needs == 'E' && p != pattern::visit && !is_counted(p)) continue;
           ok.push_back(p);
         }
         if (ok.empty()) break;
@@ -1201,13 +1214,28 @@ struct synthesizer::impl {
           break;
         }
         auto letters = draw_letters(k, pool, rng);
-        // a later part may be about a place an earlier part names ("go to a , and whenever
-        // you visit a , go to b right after")
-        // (never the place an avoidance forbids: "go to a and never go to a" says nothing)
-        if (i > 0 && !props.empty() && p != pattern::global_avoidance && chance(rng, 0.3)) {
-          letters[pick(rng, letters.size())] = props[pick(rng, props.size())];
-        }
         const bool last = i + 1 == parts;
+        // a later part may be about a place an earlier part names ("go to a , and whenever
+        // you visit a , go to b right after"), or only about such places ("go to a then b ,
+        // and once you have visited a , never go to b after that")
+        // (never the place an avoidance forbids: "go to a and never go to a" says nothing)
+        if (i > 0 && !props.empty() && p != pattern::global_avoidance) {
+          if (k >= 2 && props.size() >= k && chance(rng, 0.1)) {
+            std::vector<std::string> earlier = props;
+            std::shuffle(earlier.begin(), earlier.end(), rng);
+            std::copy_n(earlier.begin(), k, letters.begin());
+          } else if (chance(rng, 0.3)) {
+            letters[pick(rng, letters.size())] = props[pick(rng, props.size())];
+          }
+        }
+        // a count said without its place counts visits to the first part's one place
+        if (last && c.needs == 'E') {
+          if (part_letters.front().size() != 1 || letters.size() != 1) {
+            failed = true;
+            break;
+          }
+          letters = part_letters.front();
+        }
         tag want_tag = tag::imp;
         rendered r;
         if (last && c.needs == 'G') {
@@ -1216,6 +1244,9 @@ struct synthesizer::impl {
         } else if (last && c.needs == 'W') {
           r = render(p, n, letters, {tag::wout}, rng);
           want_tag = tag::wout;
+        } else if (last && c.needs == 'E') {
+          r = render(p, n, letters, {tag::ell}, rng);
+          want_tag = tag::ell;
         } else {
           r = render(p, n, letters, {tag::imp, tag::neg, tag::decl}, rng);
         }
@@ -1233,7 +1264,7 @@ struct synthesizer::impl {
       const gnode conn = parse_template(c.text);
       for (const auto& piece : conn.kids) {
         if (piece.k == gnode::kind::word && piece.text.size() == 1 &&
-            std::string_view("ABCGW").find(piece.text[0]) != std::string_view::npos) {
+            std::string_view("ABCGWE").find(piece.text[0]) != std::string_view::npos) {
           const char which = piece.text[0];
           const std::size_t idx = which == 'A' ? 0 : which == 'C' ? 2 : 1;
           toks.insert(toks.end(), bodies[idx].begin(), bodies[idx].end());

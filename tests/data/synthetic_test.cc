@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cctype>
 #include <fstream>
 #include <map>
 #include <set>
@@ -126,6 +128,88 @@ TEST(synthetic, an_avoidance_while_visiting_lasts_until_the_visit) {
   o.exclude_types = {"past_avoidance"};
   const synthesizer held(o);
   for (int i = 0; i < 5000; ++i) ASSERT_NE(held.sample(rng).pattern_type, "past_avoidance");
+}
+
+/// The two operands of an LBT "& X Y" (or "| X Y"), split by arity.
+std::pair<std::string, std::string> lbt_operands(const std::string& lbt) {
+  std::istringstream in(lbt);
+  std::string top, t;
+  in >> top;
+  std::vector<std::string> toks;
+  while (in >> t) toks.push_back(t);
+  int need = 1;
+  std::size_t i = 0;
+  for (; i < toks.size() && need > 0; ++i) {
+    const std::string_view binary = "&|UiRWMe^";
+    const std::string_view unary = "!FGX";
+    need -= 1;
+    if (toks[i].size() == 1 && binary.find(toks[i][0]) != std::string_view::npos) need += 2;
+    else if (toks[i].size() == 1 && unary.find(toks[i][0]) != std::string_view::npos) need += 1;
+  }
+  auto join = [&](std::size_t from, std::size_t to) {
+    std::string out;
+    for (std::size_t k = from; k < to; ++k) out += (out.empty() ? "" : " ") + toks[k];
+    return out;
+  };
+  return {join(0, i), join(i, toks.size())};
+}
+
+std::set<std::string> atoms_of(const std::string& lbt) {
+  std::set<std::string> out;
+  const auto f = ltl::parse_lbt(lbt);
+  EXPECT_TRUE(f.ok()) << lbt;
+  if (f.ok())
+    for (const auto& a : f.value.atomic_propositions()) out.insert(a.ap_name());
+  return out;
+}
+
+TEST(synthetic, a_later_part_may_count_the_first_place_or_reuse_every_place) {
+  // "visit a at least twice , but at most four times": the count of the second part leaves out
+  // its place and is about the first part's one place; "go to a then b , and once you have
+  // visited a , never go to b after that": the second part names only earlier places.
+  synth_options o;
+  o.composition_rate = 1.0;
+  o.max_parts = 2;
+  const synthesizer gen(o);
+  std::mt19937_64 rng(5);
+  int elided = 0, reused = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const auto e = gen.sample(rng);
+    const auto parts = pattern_labels(e.pattern_type);
+    if (parts.size() != 2) continue;
+    const auto second = ltl::pattern_from_name(parts[1]);
+    ASSERT_TRUE(second) << parts[1];
+    const auto [x, y] = lbt_operands(e.ltl);
+    const auto ax = atoms_of(x), ay = atoms_of(y);
+    std::istringstream words(e.utterance);
+    int mentions = 0;
+    for (std::string w; words >> w;) {
+      mentions += e.props.size() == 1 && w == e.props[0];
+      EXPECT_TRUE(w.size() != 1 || !std::isupper(static_cast<unsigned char>(w[0])))
+          << "a connector's part marker left in " << e.utterance;
+    }
+    if (counted(*second) && e.props.size() == 1 && mentions == 1) {
+      ++elided;
+      EXPECT_EQ(ax, ay) << e.utterance;
+      const auto first = ltl::pattern_from_name(parts[0]);
+      ASSERT_TRUE(first);
+      EXPECT_TRUE(*first == pattern::visit || counted(*first)) << e.utterance;
+      // each operand is its pattern over that place, for some count
+      const std::vector<std::string> place{e.props[0]};
+      bool found_x = false, found_y = false;
+      for (int n = 1; n <= o.max_count; ++n) {
+        found_x |= ltl::instantiate(*first, place, counted(*first) ? n : 0).lbt == x;
+        found_y |= ltl::instantiate(*second, place, n).lbt == y;
+      }
+      EXPECT_TRUE(found_x && found_y) << e.utterance << " -> " << e.ltl;
+    } else if (!counted(*second) && ay.size() >= 2 &&
+               std::includes(ax.begin(), ax.end(), ay.begin(), ay.end())) {
+      ++reused;
+      EXPECT_EQ(e.props.size(), ax.size()) << e.utterance;
+    }
+  }
+  EXPECT_GT(elided, 50);
+  EXPECT_GT(reused, 50);
 }
 
 TEST(synthetic, matches_the_dataset_formulas_letter_for_letter) {
