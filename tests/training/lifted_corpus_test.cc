@@ -14,7 +14,10 @@
 #include <sstream>
 
 #include "lang2ltl/automata/equivalence.hh"
+#include "lang2ltl/core/error.hh"
+#include "lang2ltl/ltl/evaluate.hh"
 #include "lang2ltl/ltl/parse.hh"
+#include "lang2ltl/ltl/random.hh"
 #include "lang2ltl/nlp/program.hh"
 
 namespace lang2ltl::training {
@@ -181,6 +184,25 @@ int scaled_count() {
   return std::max(300, static_cast<int>(1500 * scale));
 }
 
+// Whether one of a few thousand random lasso words satisfies exactly one of f and g (the
+// independent evaluator; a proof that they differ where the automata are too large to compare).
+bool a_word_separates(const ltl::formula& f, const ltl::formula& g, std::uint64_t seed) {
+  ltl::random_lasso_options o;
+  o.seed = seed;
+  o.max_prefix = 16;
+  o.max_cycle = 6;
+  for (const auto& x : {f, g})
+    for (const auto& a : x.atomic_propositions())
+      if (std::find(o.propositions.begin(), o.propositions.end(), a) == o.propositions.end())
+        o.propositions.push_back(a);
+  ltl::random_lasso_generator words(o);
+  for (int i = 0; i < 5000; ++i) {
+    const auto w = words.next();
+    if (ltl::holds(f, w) != ltl::holds(g, w)) return true;
+  }
+  return false;
+}
+
 // Every synthetic example of a holdout's corpus, read as a formula over a b c d h, against every
 // formula of the split's test rows on the same letters: none may have the same language.
 void expect_no_held_out_formula(const std::string& split, nlp::target_style style) {
@@ -236,7 +258,16 @@ void expect_no_held_out_formula(const std::string& split, nlp::target_style styl
     const auto f = ltl::parse_lbt(lbt.value).value;
     for (const auto& h : it->second) {
       ++compared;
-      ASSERT_FALSE(checker.are_equivalent(f, ltl::parse_lbt(h).value))
+      const auto held_formula = ltl::parse_lbt(h).value;
+      bool same = false;
+      try {
+        same = checker.are_equivalent(f, held_formula);
+      } catch (const error& x) {
+        if (x.which() != error::kind::limit) throw;
+        // too large for the automata: a word that tells them apart proves them different
+        same = !a_word_separates(f, held_formula, compared);
+      }
+      ASSERT_FALSE(same)
           << split << ": the training example \"" << joined(e.source) << "\" (" << e.pattern
           << ", " << lbt.value << ") is the held-out formula " << h;
     }
