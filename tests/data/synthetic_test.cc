@@ -140,7 +140,7 @@ std::pair<std::string, std::string> lbt_operands(const std::string& lbt) {
   int need = 1;
   std::size_t i = 0;
   for (; i < toks.size() && need > 0; ++i) {
-    const std::string_view binary = "&|UiRWMe^";
+    const std::string_view binary = "&|UiVWMe^";  // LBT operators; V is release
     const std::string_view unary = "!FGX";
     need -= 1;
     if (toks[i].size() == 1 && binary.find(toks[i][0]) != std::string_view::npos) need += 2;
