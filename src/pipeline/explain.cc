@@ -287,8 +287,12 @@ class renderer {
         for (std::size_t i = 1; i < ns.size(); ++i) out += ", then " + ns[i];
         return out;
       }
-      case pattern::ordered_visit:
-        return "visit " + all + " in this order " + before_chain(ns);
+      case pattern::ordered_visit: {
+        // what sets it apart from the sequenced visit: no place before the one it follows
+        std::vector<std::string> xs;
+        for (std::size_t i = 1; i < ns.size(); ++i) xs.push_back(ns[i] + " before " + ns[i - 1]);
+        return "visit " + all + " in this order, never visiting " + join_list(xs, "or");
+      }
       case pattern::strictly_ordered_visit: {
         std::vector<std::string> once(ns.begin(), ns.end() - 1);
         return "visit " + all + " in this order " + before_chain(ns) + ", visiting "

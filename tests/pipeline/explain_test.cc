@@ -47,10 +47,11 @@ const golden goldens[] = {
     {"sequenced_visit", 2, "visit desk A, then the kitchen counter"},
     {"sequenced_visit", 3, "visit desk A, then the kitchen counter, then the bookshelf"},
     {"ordered_visit", 2,
-     "visit desk A and the kitchen counter in this order (desk A before the kitchen counter)"},
+     "visit desk A and the kitchen counter in this order, never visiting the kitchen counter "
+     "before desk A"},
     {"ordered_visit", 3,
-     "visit desk A, the kitchen counter and the bookshelf in this order (desk A before the kitchen "
-     "counter, the kitchen counter before the bookshelf)"},
+     "visit desk A, the kitchen counter and the bookshelf in this order, never visiting the "
+     "kitchen counter before desk A or the bookshelf before the kitchen counter"},
     {"strictly_ordered_visit", 2,
      "visit desk A and the kitchen counter in this order (desk A before the kitchen counter), "
      "visiting desk A only once before moving on to the next"},
@@ -171,8 +172,9 @@ TEST(Explain, ManyPropositions) {
   const std::vector<std::string> ps{"a", "b", "c", "d"};
   EXPECT_EQ(
       pl::explain(ltl::instantiate(ltl::pattern::ordered_visit, ps).f, landmark),
-      "visit desk A, the kitchen counter, the bookshelf and d in this order (desk A before "
-      "the kitchen counter, the kitchen counter before the bookshelf, the bookshelf before d)");
+      "visit desk A, the kitchen counter, the bookshelf and d in this order, never visiting the "
+      "kitchen counter before desk A, the bookshelf before the kitchen counter or d before the "
+      "bookshelf");
   EXPECT_EQ(pl::explain(ltl::instantiate(ltl::pattern::sequenced_visit, ps).f, landmark),
             "visit desk A, then the kitchen counter, then the bookshelf, then d");
 }
