@@ -273,7 +273,7 @@ TEST(IndoorCommands, EveryCommandTranslatesAndPlans) {
   // Issue 5 asks for every command to pass; the lifted translator does not get there yet (the
   // failures above name it). This floor, the count the shipped models reach, guards against
   // regressions: raise it whenever the models improve, to `total` in the end.
-  constexpr int floor = 62;
+  constexpr int floor = 63;
   EXPECT_GE(pass, floor) << "indoor fixture: " << pass << " / " << total << " pass";
 }
 
