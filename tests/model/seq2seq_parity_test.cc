@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 #include <memory>
+#include <set>
 #include <sstream>
 
 #include "lang2ltl/core/error.hh"
@@ -82,6 +83,43 @@ TEST(Seq2seqParity, PerturbedWeightsAreDetected) {
       max_diff = std::max(max_diff, std::abs(logits[v] - cases[0].logits[t][v]));
   }
   EXPECT_GT(max_diff, tolerance);
+}
+
+// The server answers concurrent requests with the same bits only if a step's result does not
+// depend on where its buffers were allocated (Eigen evaluates unaligned heads with scalar code).
+// The shipped default model's widths are several SIMD packets, unlike the tiny model's.
+TEST(Seq2seqParity, StepsGiveTheSameBitsWhereverTheStateLies) {
+  auto members = ensemble_members(load_weights(std::string(L2L_SOURCE_DIR) + "/models/lifted_default.l2lw"));
+  seq2seq net(std::make_shared<const weights>(std::move(members.back())));
+  const std::vector<std::int32_t> source{3, 7, 11, 5, 2, 9, 4};
+  const std::vector<std::int32_t> program{1, 4, 6, 2, 5};
+  auto run = [&](decoder_state& st) {
+    std::vector<float> all, logits(static_cast<std::size_t>(net.config().vocab_out));
+    decoder_state start;
+    auto src = net.encode(source, start);
+    for (auto token : program) {
+      net.step(src, st, token, logits);
+      all.insert(all.end(), logits.begin(), logits.end());
+    }
+    return all;
+  };
+  decoder_state first;
+  net.encode(source, first);
+  decoder_state reference_state = first;
+  const auto reference = run(reference_state);
+  // copies kept alive, between blocks of growing size, so each lies somewhere new
+  std::set<std::uintptr_t> offsets;
+  std::vector<std::vector<char>> padding;
+  std::vector<decoder_state> copies;
+  copies.reserve(64);
+  for (int k = 1; k < 64 && offsets.size() < 4; ++k) {
+    padding.emplace_back(static_cast<std::size_t>(k) * 16);
+    decoder_state& copy = copies.emplace_back(first);
+    const auto offset = reinterpret_cast<std::uintptr_t>(copy.h.data()) % 64;
+    offsets.insert(offset);
+    ASSERT_EQ(run(copy), reference) << "state at offset " << offset;
+  }
+  EXPECT_GE(offsets.size(), 2u) << "the allocator never moved the state";
 }
 
 TEST(Weights, RoundTripAndRejectsDamage) {

@@ -31,10 +31,14 @@ struct seq2seq_config {
 /// dec_hidden, dec_layers.
 seq2seq_config read_seq2seq_config(const weights& w);
 
-/// A source sentence after the encoder: the attention memory and the decoder's first state.
+/// A source sentence after the encoder, as the decoder reads it. The attention memory M
+/// (length x 2 enc_hidden) enters a step only through two products, so both are taken once per
+/// sentence here instead of once per step: keys = M W_a (the "general" score is keys h) and
+/// values = M C^T, with C the context half of the combine layer (its input C ctx = values^T p).
 struct encoded_source {
   int length = 0;
-  std::vector<float> memory;  ///< length x (2 * enc_hidden), row-major
+  std::vector<float> keys;    ///< length x dec_hidden, row-major
+  std::vector<float> values;  ///< length x dec_hidden, row-major
 };
 
 /// One hypothesis' decoder state (dec_layers x dec_hidden).
@@ -72,6 +76,11 @@ class seq2seq {
   const float *attn_w_ = nullptr;
   const float *comb_w_ = nullptr, *comb_b_ = nullptr;
   const float *out_w_ = nullptr, *out_b_ = nullptr;
+  /// The first decoder layer's input gates for every target token, W_ih e(token) + b_ih
+  /// (vocab_out x 3 dec_hidden): the decoder's input is always an embedding row.
+  std::vector<float> token_gates_;
+  /// The same for the encoder's first layer and source tokens, forward and backward.
+  std::vector<float> source_gates_[2];
 };
 
 }  // namespace lang2ltl::model
