@@ -51,7 +51,7 @@ struct serve_args {
   int port = 8080;
   std::vector<std::string> maps;
   unsigned threads = 0;
-  int beam = 1;
+  int beam = nlp::decode_options{}.beam;
   bool quiet = false;
   model_choice models;
 };
@@ -524,6 +524,7 @@ command add_serve(CLI::App& root) {
       ->allow_extra_args(false);
   c.app->add_option("--threads", a->threads, "worker threads (0: httplib's default)");
   c.app->add_option("--beam", a->beam, "beam size of the lifted translator (1: greedy)")
+      ->capture_default_str()
       ->check(CLI::Range(1, 64));
   c.app->add_flag("--quiet", a->quiet, "do not log requests on stderr");
   add_model_options(c.app, a->models);

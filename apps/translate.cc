@@ -26,7 +26,7 @@ struct translate_args {
   model_choice models;
   std::string map, batch, command;
   unsigned threads = 0;
-  int beam = 1;
+  int beam = nlp::decode_options{}.beam;
   bool json = false;
 };
 
@@ -229,6 +229,7 @@ command add_translate(CLI::App& root) {
                     "line and one formula per line");
   c.app->add_option("--threads", a->threads, "threads for --batch (0: all cores)");
   c.app->add_option("--beam", a->beam, "beam size of the lifted translator (1: greedy)")
+      ->capture_default_str()
       ->check(CLI::Range(1, 64));
   c.app->add_flag("--json", a->json, "one JSON object per command (DESIGN §4 fields)");
   c.app->add_option("command", a->command, "the command");

@@ -161,7 +161,7 @@ int main(int argc, char** argv) {
     if (what == "eval" && argc >= 5) {
       // eval DATA MODEL[{split}] SPLIT... [beam=N]
       std::vector<std::string> splits;
-      int beam = 1;
+      int beam = nlp::decode_options{}.beam;
       for (int i = 4; i < argc; ++i) {
         std::string a = argv[i];
         if (a.rfind("beam=", 0) == 0) beam = std::stoi(a.substr(5));
@@ -183,7 +183,7 @@ int main(int argc, char** argv) {
         for (std::string x; std::getline(ls, x, '\t');) f.push_back(x);
         if (!f.empty()) cmds.push_back(f.size() >= 3 ? f[2] : f[0]);
       }
-      const int beam = argc > 4 ? std::stoi(argv[4]) : 1;
+      const int beam = argc > 4 ? std::stoi(argv[4]) : nlp::decode_options{}.beam;
       for (const auto& c : cmds) (void)tr.translate(c, {.beam = beam});
       std::vector<double> ms;
       std::clock_t c0 = std::clock();
@@ -234,7 +234,7 @@ int main(int argc, char** argv) {
         std::istringstream ls(l);
         for (std::string x; std::getline(ls, x, '\t');) f.push_back(x);
         if (f.size() < 4) continue;
-        auto pred = tr.translate(f[2], {.beam = argc > 4 ? std::stoi(argv[4]) : 1});
+        auto pred = tr.translate(f[2], {.beam = argc > 4 ? std::stoi(argv[4]) : nlp::decode_options{}.beam});
         auto a = ltl::parse_lbt(pred.ltl), b = ltl::parse_lbt(f[3]);
         bool good = pred.ltl == f[3] || (a.ok() && b.ok() && checker.are_equivalent(a.value, b.value));
         ok += good;
