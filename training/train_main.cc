@@ -77,7 +77,7 @@ int score(const std::string& data_dir, const std::string& model, const std::stri
 // error), by pattern and number of propositions, beside the paper model on the same rows.
 // MODEL may contain {split}, replaced by each split's name.
 int eval_splits(const std::string& data_dir, const std::string& model_pattern,
-                const std::vector<std::string>& splits, int beam) {
+                const std::vector<std::string>& splits, const lang2ltl::nlp::decode_options& decoding) {
   using namespace lang2ltl;
   automata::language_checker checker;
   std::map<std::pair<std::string, std::string>, bool> verdicts;
@@ -96,7 +96,7 @@ int eval_splits(const std::string& data_dir, const std::string& model_pattern,
     for (const auto& r : rows) {
       auto it = memo.find(r.utterance);
       if (it == memo.end())
-        it = memo.emplace(r.utterance, tr.translate(r.utterance, {.beam = beam}).ltl).first;
+        it = memo.emplace(r.utterance, tr.translate(r.utterance, decoding).ltl).first;
       const auto& pred = it->second;
       bool good;
       auto key = std::make_pair(pred, r.ltl);
@@ -161,13 +161,13 @@ int main(int argc, char** argv) {
     if (what == "eval" && argc >= 5) {
       // eval DATA MODEL[{split}] SPLIT... [beam=N]
       std::vector<std::string> splits;
-      int beam = nlp::decode_options{}.beam;
+      nlp::decode_options decoding;
       for (int i = 4; i < argc; ++i) {
         std::string a = argv[i];
-        if (a.rfind("beam=", 0) == 0) beam = std::stoi(a.substr(5));
+        if (a.rfind("beam=", 0) == 0) decoding.beam = std::stoi(a.substr(5));
         else splits.push_back(a);
       }
-      return eval_splits(argv[2], argv[3], splits, beam);
+      return eval_splits(argv[2], argv[3], splits, decoding);
     }
     if (what == "bench" && argc >= 4) {
       // bench MODEL FILE [BEAM]: per-command wall time of translate() on one thread over the
