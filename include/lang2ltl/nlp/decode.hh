@@ -15,7 +15,7 @@
 namespace lang2ltl::nlp {
 
 struct decode_options {
-  int beam = 4;          ///< 1: greedy
+  int beam = 4;          ///< beam width, 1: greedy (4 beat greedy on the test sets, docs/training.md)
   int max_length = 96;   ///< most program tokens (bounds the formula's depth too)
   /// Only programs that use every slot the command offers (program_grammar's cover_slots).
   bool cover_slots = true;
