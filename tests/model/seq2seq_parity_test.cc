@@ -115,11 +115,13 @@ TEST(Seq2seqParity, StepsGiveTheSameBitsWhereverTheStateLies) {
   for (int k = 1; k < 64 && offsets.size() < 4; ++k) {
     padding.emplace_back(static_cast<std::size_t>(k) * 16);
     decoder_state& copy = copies.emplace_back(first);
+    copy.h.reserve(copy.h.size() + static_cast<std::size_t>(k) * 4);  // another block size
     const auto offset = reinterpret_cast<std::uintptr_t>(copy.h.data()) % 64;
     offsets.insert(offset);
     ASSERT_EQ(run(copy), reference) << "state at offset " << offset;
   }
-  EXPECT_GE(offsets.size(), 2u) << "the allocator never moved the state";
+  // Some allocators (AddressSanitizer's) align every block alike; there is nothing to compare.
+  if (offsets.size() < 2) GTEST_SKIP() << "the allocator never moved the state";
 }
 
 TEST(Weights, RoundTripAndRejectsDamage) {
