@@ -512,6 +512,7 @@ corpus build_corpus(const std::string& data_dir, const corpus_options& o) {
   if (o.synthetic > 0) {
     data::synth_options so;
     so.composition_rate = o.synthetic_composition_rate;
+    so.reused_places = o.synthetic_reused_places;
     data::exclude_held_out(so, c.held);
     data::synthesizer gen(so);
     for (auto& r : gen.generate(static_cast<std::size_t>(o.synthetic), o.seed * 7919 + 3)) {

@@ -56,6 +56,7 @@ struct corpus_options {
   /// held-out (pattern, n) pairs and types excluded (data::exclude_held_out).
   int synthetic = 0;
   double synthetic_composition_rate = 0.25;  ///< share of those that are 2-3 pattern compositions
+  double synthetic_reused_places = 0.1;      ///< data::synth_options::reused_places
   /// Human rows of a pattern type with few rows are repeated until the type has at least this
   /// many examples per epoch (0: no upsampling beyond human_repeat).
   int min_type_examples = 0;

@@ -44,6 +44,8 @@ struct train_options {
   int human_repeat = 2;          ///< each human row appears this many times per epoch
   int synthetic = 10000;         ///< commands from data::synthesizer (held-out material excluded)
   float synthetic_composition_rate = 0.25f;  ///< share of those that are compositions
+  /// chance a later composition part names only earlier places (data::synth_options)
+  float synthetic_reused_places = 0.1f;
   int min_type_examples = 120;   ///< upsample rare pattern types to this many examples per epoch
   /// Distinct human training sentences held out as a validation set (scored after every epoch,
   /// equivalence verdicts; never trained on). 0: none.

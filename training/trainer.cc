@@ -196,6 +196,7 @@ int train_lifted(const train_options& o, std::ostream& log) {
   co.human_repeat = o.human_repeat;
   co.synthetic = o.synthetic;
   co.synthetic_composition_rate = o.synthetic_composition_rate;
+  co.synthetic_reused_places = o.synthetic_reused_places;
   co.min_type_examples = o.min_type_examples;
   co.validation = o.validation;
   auto corp = build_corpus(o.data_dir, co);
@@ -259,6 +260,8 @@ int train_lifted(const train_options& o, std::ostream& log) {
     meta["oov_map_options"] = std::to_string(o.oov_words) + " " + std::to_string(o.oov_min_cosine);
   }
   meta["synthetic"] = std::to_string(o.synthetic);
+  if (o.synthetic_reused_places != 0.1f)
+    meta["synthetic_reused_places"] = std::to_string(o.synthetic_reused_places);
   meta["min_type_examples"] = std::to_string(o.min_type_examples);
   meta["validation"] = std::to_string(corp.validation.size());
   return meta;

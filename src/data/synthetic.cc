@@ -1220,7 +1220,7 @@ struct synthesizer::impl {
         // and once you have visited a , never go to b after that")
         // (never the place an avoidance forbids: "go to a and never go to a" says nothing)
         if (i > 0 && !props.empty() && p != pattern::global_avoidance) {
-          if (k >= 2 && props.size() >= k && chance(rng, 0.1)) {
+          if (k >= 2 && props.size() >= k && chance(rng, opts.reused_places)) {
             std::vector<std::string> earlier = props;
             std::shuffle(earlier.begin(), earlier.end(), rng);
             std::copy_n(earlier.begin(), k, letters.begin());
@@ -1322,6 +1322,8 @@ synthesizer::synthesizer(synth_options options) : impl_(std::make_unique<impl>()
   if (o.composition_rate < 0 || o.composition_rate > 1) {
     throw std::invalid_argument("synthetic: composition_rate must lie in [0, 1]");
   }
+  if (!(o.reused_places >= 0 && o.reused_places <= 1))
+    throw std::invalid_argument("synthetic: reused_places must lie in [0, 1]");
   if (o.max_parts < 2 || o.max_parts > 3) o.max_parts = std::clamp(o.max_parts, 2, 3);
   for (const auto& [type, n] : o.exclude_pattern_n) {
     const auto p = ltl::pattern_from_name(type);

@@ -212,6 +212,35 @@ TEST(synthetic, a_later_part_may_count_the_first_place_or_reuse_every_place) {
   EXPECT_GT(reused, 50);
 }
 
+TEST(synthetic, the_share_of_later_parts_naming_only_earlier_places_is_an_option) {
+  // synth_options::reused_places: none at 0, and more at 0.5 than at the default 0.1
+  const auto reused_at = [](double chance) {
+    synth_options o;
+    o.composition_rate = 1.0;
+    o.max_parts = 2;
+    o.reused_places = chance;
+    const synthesizer gen(o);
+    std::mt19937_64 rng(11);
+    int reused = 0;
+    for (int i = 0; i < 6000; ++i) {
+      const auto e = gen.sample(rng);
+      const auto parts = pattern_labels(e.pattern_type);
+      if (parts.size() != 2) continue;
+      const auto [x, y] = lbt_operands(e.ltl);
+      const auto ax = atoms_of(x), ay = atoms_of(y);
+      reused += ay.size() >= 2 && std::includes(ax.begin(), ax.end(), ay.begin(), ay.end());
+    }
+    return reused;
+  };
+  const int none = reused_at(0.0), some = reused_at(0.1), many = reused_at(0.5);
+  EXPECT_EQ(none, 0);
+  EXPECT_GT(some, 10);
+  EXPECT_GT(many, 3 * some);
+  synth_options bad;
+  bad.reused_places = 1.5;
+  EXPECT_THROW(synthesizer{bad}, std::invalid_argument);
+}
+
 TEST(synthetic, matches_the_dataset_formulas_letter_for_letter) {
   // With the CSV's letters in order, every (pattern, n) of the CSV gets the CSV's formula.
   std::ifstream in(std::string(L2L_SHARED_DIR) +

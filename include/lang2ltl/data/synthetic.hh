@@ -37,6 +37,9 @@ struct synth_options {
   int max_props_per_part = 3;    ///< list size cap inside compositions (keeps sentences readable)
   bool punctuation = false;      ///< keep commas and periods (default: the dataset's plain style)
   bool fillers = true;           ///< politeness, openers and sign-offs
+  /// Chance that a later part of two or more places of a composition names only places of
+  /// earlier parts ("go to a then b , and once you have visited a , never go to b after that").
+  double reused_places = 0.1;
   /// (pattern_type, n) pairs never to produce, alone or inside a composition. A pair also
   /// excludes every other pair whose formula is the same (visit 1 = lower_restricted 1 = F a).
   std::set<std::pair<std::string, int>> exclude_pattern_n;
