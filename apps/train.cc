@@ -19,7 +19,7 @@ struct train_args {
        reversed_lists = false;
   int threads = 1, epochs = 8, batch = 64, compositions = 1000, repeat = 2;
   int synthetic = 10000, min_type = 120, validation = 0;
-  float short_parts = 0, shared_places = 0, either = 0;
+  float short_parts = 0, shared_places = 0, either = 0, reused_places = 0.1f;
   std::string vectors;
   unsigned long seed = 1;
 };
@@ -65,6 +65,11 @@ command add_train(CLI::App& root) {
       ->check(CLI::Range(0.0, 1.0));
   lifted->add_option("--either", args->either,
                      "chance that a choice composition starts with \"either\" (default model: 0.5)")
+      ->check(CLI::Range(0.0, 1.0));
+  lifted->add_option("--reused-places", args->reused_places,
+                     "chance that a later part of a grammar composition names only earlier places "
+                     "(\"go to a then b , and once you have visited a , never go to b after that\")")
+      ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
   lifted->add_flag("--clause-lists", args->clause_lists,
                    "also vary the number of places of rows that name one place per clause (\"go to "
@@ -116,6 +121,7 @@ command add_train(CLI::App& root) {
     o.short_parts = args->short_parts;
     o.shared_places = args->shared_places;
     o.either = args->either;
+    o.synthetic_reused_places = args->reused_places;
     o.clause_lists = args->clause_lists;
     o.period_lists = args->period_lists;
     o.reversed_lists = args->reversed_lists;

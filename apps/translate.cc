@@ -27,6 +27,7 @@ struct translate_args {
   std::string map, batch, command;
   unsigned threads = 0;
   int beam = nlp::decode_options{}.beam;
+  float unsure_margin = pipeline::pipeline_options{}.unsure_margin;
   bool json = false;
 };
 
@@ -46,8 +47,12 @@ int run_lifted(const translate_args& a) {
   nlp::decode_options opt{.beam = a.beam};
   auto print = [&](const std::string& cmd, const nlp::lifted_translation& t) {
     if (a.json) {
+      auto alternatives = nlohmann::json::array();
+      for (const auto& alt : t.alternatives)
+        alternatives.push_back({{"ltl", alt.ltl}, {"log_prob", alt.log_prob}});
       nlohmann::json j{{"command", cmd}, {"lifted", {{"command", cmd}, {"ltl", t.ltl}}},
-                       {"program", t.program}, {"log_prob", t.log_prob}};
+                       {"program", t.program}, {"log_prob", t.log_prob},
+                       {"alternatives", alternatives}};
       std::cout << j.dump() << "\n";
     } else {
       std::cout << t.ltl << "\n";
@@ -191,7 +196,7 @@ int run_batch(const translate_args& a, const pipeline::pipeline& pl, map_cache& 
 int run_pipeline(const translate_args& a) {
   if (a.beam < 1) throw usage_error("--beam: must be at least 1");
   auto parts = load_pipeline_components(a.models);
-  pipeline::pipeline pl(parts, {.decode = {.beam = a.beam}});
+  pipeline::pipeline pl(parts, {.decode = {.beam = a.beam}, .unsure_margin = a.unsure_margin});
   map_cache maps(*parts);
   if (!a.batch.empty()) {
     if (!a.command.empty()) throw usage_error("translate: give a COMMAND or --batch, not both");
@@ -231,6 +236,12 @@ command add_translate(CLI::App& root) {
   c.app->add_option("--beam", a->beam, "beam size of the lifted translator (1: greedy)")
       ->capture_default_str()
       ->check(CLI::Range(1, 64));
+  c.app->add_option("--unsure-margin", a->unsure_margin,
+                    "warn, and give the other reading (JSON \"other_reading\"), when the lifted "
+                    "translator found a reading of another meaning less than this many nats "
+                    "below the best (0: never)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 100.0));
   c.app->add_flag("--json", a->json, "one JSON object per command (DESIGN §4 fields)");
   c.app->add_option("command", a->command, "the command");
   c.app->footer([] {

@@ -82,9 +82,13 @@ double thread_cpu_ms() {
 
 /// Per-command latency over 500 generated commands (the held-out evaluation sentences of the
 /// CSV grounded in the 100-landmark map): counters p50/p99 of thread CPU time and wall time.
+/// Argument 1: the default options; 0: without the check for a close other reading
+/// (unsure_margin 0), to show what that check costs.
 void BM_translate_generated_100(benchmark::State& state) {
   const auto map = prepare(city_database_json(100));
-  const pipeline::pipeline p(parts());
+  pipeline::pipeline_options options;
+  if (state.range(0) == 0) options.unsure_margin = 0;
+  const pipeline::pipeline p(parts(), options);
   const auto lifted = nlp::rer::load_lifted_split(
       std::string(L2L_SHARED_DIR) + "/data/lang2ltl_lifted/symbolic_batch12_noperm_pun.csv");
   data::grounded_generator gen(map.map().landmarks(), {.seed = 7});
@@ -115,7 +119,7 @@ void BM_translate_generated_100(benchmark::State& state) {
   state.counters["wall_p99_ms"] = pct(wall, 0.99);
   state.counters["commands"] = static_cast<double>(cmds.size());
 }
-BENCHMARK(BM_translate_generated_100)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(BM_translate_generated_100)->Unit(benchmark::kMillisecond)->Iterations(2)->Arg(1)->Arg(0);
 
 void BM_prepare_map_1000(benchmark::State& state) {
   const std::string json = city_database_json(1000);

@@ -66,6 +66,11 @@ decoded_program decode_program(const model::seq2seq& net, std::span<const std::i
 
 decoded_program decode_program(std::span<const ensemble_member> members, int n_slots,
                                int n_counts, const decode_options& o) {
+  return decode_programs(members, n_slots, n_counts, o).front();
+}
+
+std::vector<decoded_program> decode_programs(std::span<const ensemble_member> members,
+                                             int n_slots, int n_counts, const decode_options& o) {
   if (members.empty()) throw std::invalid_argument("decode_program: no network");
   if (o.max_length < 2) throw std::invalid_argument("decode_program: max_length < 2");
   const int V = members[0].net->config().vocab_out;
@@ -94,7 +99,7 @@ decoded_program decode_program(std::span<const ensemble_member> members, int n_s
       h.tokens.push_back(best);
       h.last = best;
     }
-    return {h.tokens, h.log_prob};
+    return {{h.tokens, h.log_prob}};
   }
 
   std::vector<hypothesis> alive{start};
@@ -140,8 +145,11 @@ decoded_program decode_program(std::span<const ensemble_member> members, int n_s
     }
     alive = std::move(next);
   }
-  return *std::max_element(done.begin(), done.end(),
-                           [](const auto& a, const auto& b) { return a.log_prob < b.log_prob; });
+  // best first; a stable sort keeps the earlier-finished of two equal scores first, as the
+  // single best always did
+  std::stable_sort(done.begin(), done.end(),
+                   [](const auto& a, const auto& b) { return a.log_prob > b.log_prob; });
+  return done;
 }
 
 }  // namespace lang2ltl::nlp

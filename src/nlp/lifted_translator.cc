@@ -111,15 +111,25 @@ lifted_translation lifted_translator::translate(std::string_view command,
     if (ids[m].empty()) ids[m].push_back(vocabulary::unk_id);
     nets.push_back({&members_[m].net, ids[m]});
   }
-  auto dec = decode_program(nets, static_cast<int>(cmd.letters.size()),
-                            static_cast<int>(cmd.counts.size()), options);
+  const auto found = decode_programs(nets, static_cast<int>(cmd.letters.size()),
+                                     static_cast<int>(cmd.counts.size()), options);
+  const auto toks = program_tokens();
+  const auto expand = [&](const decoded_program& d, std::vector<std::string>& program) {
+    for (auto id : d.tokens) program.emplace_back(toks[static_cast<std::size_t>(id)]);
+    auto f = expand_program(program, cmd);
+    if (!f.ok()) throw error(error::kind::internal, "decoded program does not expand: " + f.message());
+    return std::move(f.value);
+  };
   lifted_translation r;
-  auto toks = program_tokens();
-  for (auto id : dec.tokens) r.program.emplace_back(toks[static_cast<std::size_t>(id)]);
-  r.log_prob = dec.log_prob;
-  auto f = expand_program(r.program, cmd);
-  if (!f.ok()) throw error(error::kind::internal, "decoded program does not expand: " + f.message());
-  r.ltl = std::move(f.value);
+  r.ltl = expand(found.front(), r.program);
+  r.log_prob = found.front().log_prob;
+  for (std::size_t i = 1; i < found.size(); ++i) {
+    std::vector<std::string> program;
+    std::string ltl = expand(found[i], program);
+    const bool seen = ltl == r.ltl || std::any_of(r.alternatives.begin(), r.alternatives.end(),
+                                                  [&](const auto& a) { return a.ltl == ltl; });
+    if (!seen) r.alternatives.push_back({std::move(ltl), found[i].log_prob});
+  }
   return r;
 }
 

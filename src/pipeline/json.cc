@@ -35,6 +35,22 @@ const char* grounding_status(const translation& t) {
   return "failed";
 }
 
+// The lifted translation's other readings, best first.
+json alternatives_json(const nlp::lifted_translation& t) {
+  auto out = json::array();
+  for (const auto& a : t.alternatives) out.push_back({{"ltl", a.ltl}, {"log_prob", a.log_prob}});
+  return out;
+}
+
+json other_reading_json(const translation& t) {
+  if (!t.other_reading) return nullptr;
+  const auto& r = *t.other_reading;
+  return {{"ltl", ltl::to_lbt(r.formula)},
+          {"infix", ltl::to_infix(r.formula)},
+          {"explanation", r.explanation},
+          {"margin", r.margin}};
+}
+
 json translation_object(const translation& t) {
   json spans = json::array();
   for (const auto& p : t.places) {
@@ -72,10 +88,12 @@ json translation_object(const translation& t) {
                {{"command", t.lifted_command},
                 {"ltl", t.lifted.ltl},
                 {"program", strings(t.lifted.program)},
-                {"log_prob", t.lifted.log_prob}}},
+                {"log_prob", t.lifted.log_prob},
+                {"alternatives", alternatives_json(t.lifted)}}},
               {"patterns", strings(t.patterns)},
               {"pattern_shape", t.pattern_shape},
               {"explanation", t.explanation},
+              {"other_reading", other_reading_json(t)},
               {"warnings", strings(t.warnings)}};
 }
 

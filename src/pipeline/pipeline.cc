@@ -2,6 +2,8 @@
 #include "lang2ltl/pipeline/pipeline.hh"
 
 #include <algorithm>
+#include <cstdio>
+#include <optional>
 #include <atomic>
 #include <cctype>
 #include <exception>
@@ -9,6 +11,7 @@
 #include <thread>
 #include <unordered_map>
 
+#include "lang2ltl/automata/equivalence.hh"
 #include "lang2ltl/core/error.hh"
 #include "lang2ltl/core/utf8.hh"
 #include "lang2ltl/ltl/parse.hh"
@@ -282,6 +285,34 @@ translation pipeline::translate(std::string_view command, const prepared_map* ma
     return it == name_of.end() ? prop.ap_name() : it->second;
   };
   t.explanation = explain(*t.formula, eo);
+
+  // 7. How sure the reading is: the best other reading the beam finished within
+  // `unsure_margin` nats whose grounded formula has another language.
+  std::optional<automata::language_checker> checker;  // built only for a close alternative
+  for (const auto& alt : t.lifted.alternatives) {
+    const float margin = t.lifted.log_prob - alt.log_prob;
+    if (!(margin < options_.unsure_margin)) break;  // best first: the rest are further
+    auto parsed = ltl::parse_lbt(alt.ltl);
+    if (!parsed.ok()) continue;
+    const auto aps = parsed.value.atomic_propositions();
+    if (!std::all_of(aps.begin(), aps.end(),
+                     [&](ltl::formula ap) { return by_letter.count(ap.ap_name()) > 0; }))
+      continue;
+    const ltl::formula other = ltl::substitute(parsed.value, by_letter);
+    if (!checker) checker.emplace();
+    try {
+      if (checker->are_equivalent(other, *t.formula)) continue;
+    } catch (const error& e) {
+      if (e.which() != error::kind::limit) throw;  // too large to compare: not flagged
+      continue;
+    }
+    t.other_reading = translation::reading{other, explain(other, eo), margin};
+    char nats[32];
+    std::snprintf(nats, sizeof nats, "%.2f", static_cast<double>(margin));
+    t.warnings.push_back("the command may also mean: " + t.other_reading->explanation + " (" +
+                         nats + " nats less likely); confirm before acting");
+    break;
+  }
   return t;
 }
 

@@ -73,5 +73,30 @@ TEST(LiftedDecode, BeamScoresAtLeastGreedy) {
   EXPECT_THROW(decode_program(net, {}, 1, 0), std::invalid_argument);
 }
 
+TEST(LiftedDecode, EveryFinishedProgramComesBestFirst) {
+  // decode_programs: the beam's finished programs, best first, at most `beam` of them, the
+  // first being decode_program's; greedy finishes exactly one.
+  model::seq2seq net(tiny());
+  std::mt19937 rng(9);
+  int several = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    std::vector<std::int32_t> src(1 + rng() % 10);
+    for (auto& t : src) t = static_cast<std::int32_t>(2 + rng() % 18);
+    const int n_slots = 1 + static_cast<int>(rng() % 4);
+    const decode_options o{.beam = 2 + trial % 5, .max_length = 24};
+    const ensemble_member one{&net, src};
+    const auto all = decode_programs(std::span(&one, 1), n_slots, 0, o);
+    ASSERT_FALSE(all.empty());
+    EXPECT_LE(static_cast<int>(all.size()), o.beam);
+    several += all.size() > 1;
+    for (std::size_t i = 1; i < all.size(); ++i) EXPECT_GE(all[i - 1].log_prob, all[i].log_prob);
+    const auto best = decode_program(net, src, n_slots, 0, o);
+    EXPECT_EQ(all.front().tokens, best.tokens);
+    EXPECT_EQ(all.front().log_prob, best.log_prob);
+    EXPECT_EQ(decode_programs(std::span(&one, 1), n_slots, 0, {.beam = 1, .max_length = 24}).size(), 1u);
+  }
+  EXPECT_GT(several, 10);
+}
+
 }  // namespace
 }  // namespace lang2ltl::nlp

@@ -3,6 +3,9 @@
 // data, letters preserved, batch = one by one, and clean errors for files that are not models.
 #include <gtest/gtest.h>
 
+#include <set>
+#include <string>
+
 #include "lang2ltl/core/error.hh"
 #include "lang2ltl/ltl/parse.hh"
 #include "lang2ltl/nlp/lifted_translator.hh"
@@ -35,6 +38,20 @@ TEST(LiftedTranslator, LettersArePreserved) {
   EXPECT_EQ(shipped().translate_lifted("never go to z"), pattern("global_avoidance", {"z"}));
   EXPECT_EQ(shipped().translate_lifted("Visit Q, then visit K."),
             pattern("sequenced_visit", {"q", "k"}));
+}
+
+TEST(LiftedTranslator, AlternativesAreOtherFormulasBestFirst) {
+  const auto t = shipped().translate("go to a then b", {.beam = 6});
+  ASSERT_FALSE(t.alternatives.empty());
+  std::set<std::string> seen{t.ltl};
+  float last = t.log_prob;
+  for (const auto& a : t.alternatives) {
+    EXPECT_TRUE(seen.insert(a.ltl).second) << a.ltl << " twice";
+    EXPECT_LE(a.log_prob, last);
+    last = a.log_prob;
+    EXPECT_TRUE(ltl::parse_lbt(a.ltl).ok()) << a.ltl;
+  }
+  EXPECT_TRUE(shipped().translate("go to a then b", {.beam = 1}).alternatives.empty());
 }
 
 TEST(LiftedTranslator, BatchMatchesOneByOne) {

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "lang2ltl/automata/equivalence.hh"
 #include "lang2ltl/core/error.hh"
 #include "lang2ltl/ltl/parse.hh"
 #include "lang2ltl/ltl/print.hh"
@@ -168,3 +169,39 @@ TEST(Pipeline, BatchesKeepTheOrderAndFlagBadLines) {
 }
 
 }  // namespace
+
+TEST(Pipeline, AnotherReadingCloseToTheBestIsReportedWithItsReadBack) {
+  // unsure_margin decides: at 0 nothing is flagged; with a wide margin the best other reading of
+  // another language is reported, read back, warned about and written to JSON.
+  const std::string command = "go to the kitchen counter then the bookshelf";
+  pl::pipeline_options never;
+  never.unsure_margin = 0;
+  const auto quiet = pl::pipeline(shipped(), never).translate(command, &house());
+  ASSERT_TRUE(quiet.grounded());
+  EXPECT_FALSE(quiet.other_reading);
+  ASSERT_FALSE(quiet.lifted.alternatives.empty());  // beam 4 finishes more than one program
+
+  pl::pipeline_options wide;
+  wide.unsure_margin = 1000;
+  const auto t = pl::pipeline(shipped(), wide).translate(command, &house());
+  ASSERT_TRUE(t.grounded());
+  ASSERT_TRUE(t.other_reading);
+  EXPECT_TRUE(*t.formula == *quiet.formula);  // the answer itself is the same
+  EXPECT_GE(t.other_reading->margin, 0.f);
+  EXPECT_FALSE(t.other_reading->explanation.empty());
+  lang2ltl::automata::language_checker checker;
+  EXPECT_FALSE(checker.are_equivalent(t.other_reading->formula, *t.formula));
+  // every proposition of the other reading is a place of the command
+  for (auto ap : t.other_reading->formula.atomic_propositions())
+    EXPECT_TRUE(t.propositions.count(ap.ap_name())) << ap.ap_name();
+  ASSERT_FALSE(t.warnings.empty());
+  EXPECT_NE(t.warnings.back().find(t.other_reading->explanation), std::string::npos);
+  const auto j = nlohmann::json::parse(pl::translation_json(t));
+  EXPECT_EQ(j["other_reading"]["explanation"], t.other_reading->explanation);
+  EXPECT_TRUE(j["lifted"]["alternatives"].is_array());
+  EXPECT_TRUE(nlohmann::json::parse(pl::translation_json(quiet))["other_reading"].is_null());
+
+  // the default margin flags only readings closer than it
+  const auto d = pl::pipeline(shipped()).translate(command, &house());
+  if (d.other_reading) EXPECT_LT(d.other_reading->margin, pl::pipeline_options{}.unsure_margin);
+}

@@ -47,4 +47,12 @@ struct ensemble_member {
 decoded_program decode_program(std::span<const ensemble_member> members, int n_slots,
                                int n_counts, const decode_options& options = {});
 
+/// Every program the search finished, best first: the beam's finished hypotheses (at most
+/// `options.beam`, at least one), or the one greedy program. The first is `decode_program`'s.
+/// Their log-probabilities tell how sure the model is: a runner-up close to the best means
+/// the command reads two ways.
+std::vector<decoded_program> decode_programs(std::span<const ensemble_member> members,
+                                             int n_slots, int n_counts,
+                                             const decode_options& options = {});
+
 }  // namespace lang2ltl::nlp

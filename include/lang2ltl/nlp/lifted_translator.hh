@@ -20,11 +20,21 @@
 
 namespace lang2ltl::nlp {
 
+/// Another reading the search finished with: a formula and its log-probability.
+struct lifted_alternative {
+  std::string ltl;   ///< lifted formula, LBT
+  float log_prob = 0;
+};
+
 /// One translation with what produced it.
 struct lifted_translation {
   std::string ltl;                   ///< lifted formula, LBT
   std::vector<std::string> program;  ///< the decoded program (tokens)
   float log_prob = 0;                ///< the program's (grammar-renormalized) log-probability
+  /// The other programs the beam finished, best first, one per formula text that differs from
+  /// `ltl` and from the ones before (a text may still have the same language). Empty with
+  /// greedy decoding. `log_prob - alternatives[0].log_prob` is the margin of the reading.
+  std::vector<lifted_alternative> alternatives;
 };
 
 class lifted_translator {

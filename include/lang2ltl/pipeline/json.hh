@@ -17,9 +17,12 @@ namespace lang2ltl::pipeline {
 /// `translate --json`: {"command", "status", "ltl", "infix" (null without a grounded formula),
 /// "propositions", "spans": [{"text", "start", "end" (byte offsets), "char_start", "char_end"
 /// (code-point offsets), "kind", "placeholder", "status", "landmark", "proposition", "score",
-/// "runner_up", "margin", "candidates", ...}], "lifted": {"command", "ltl", "program"},
-/// "patterns", "pattern_shape", "explanation", "warnings"}. One line, no trailing newline.
+/// "runner_up", "margin", "candidates", ...}], "lifted": {"command", "ltl", "program",
+/// "log_prob", "alternatives": [{"ltl", "log_prob"}]}, "patterns", "pattern_shape",
+/// "explanation", "other_reading": null or {"ltl", "infix", "explanation", "margin"},
+/// "warnings"}. One line, no trailing newline.
 std::string translation_json(const translation& t);
+
 
 /// `plan --json` for formula `f` on `map`: the translation's fields when `t` is given, plus
 /// {"status": "plan" | "unsat", "prefix", "cycle", "visits", "reason", "cause", "conflict",

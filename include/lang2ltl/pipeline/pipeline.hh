@@ -97,6 +97,16 @@ struct translation {
   std::vector<std::string> patterns;  ///< recognized pattern instances ("visit(bank)")
   std::string pattern_shape;          ///< single, conjunction, disjunction, unknown
   std::string explanation;            ///< read-back ("" when there is no grounded formula)
+  /// Another reading of the command that the lifted translator found almost as likely: its
+  /// grounded formula (a language other than `formula`'s), read-back, and how many nats less
+  /// likely it was. Set only when that is under `pipeline_options::unsure_margin`; the
+  /// warnings then say so, so that a person can confirm before the robot moves.
+  struct reading {
+    ltl::formula formula;
+    std::string explanation;
+    float margin = 0;
+  };
+  std::optional<reading> other_reading;
   std::vector<std::string> warnings;
 
   bool grounded() const noexcept { return formula.has_value(); }
@@ -107,6 +117,10 @@ struct pipeline_options {
   nlp::reg::cross_check_options check = {};
   /// Cross-check the tagger's spans against the map's vocabulary (when a map is given).
   bool use_map_check = true;
+  /// A grounded translation whose best other reading (of another language) is less than this
+  /// many nats below it gets `translation::other_reading` and a warning; 0: never. Chosen on
+  /// validation sentences (docs/training.md, "How sure a reading is").
+  float unsure_margin = 1.5f;
 };
 
 class pipeline {
