@@ -120,7 +120,7 @@ struct pipeline_options {
   /// A grounded translation whose best other reading (of another language) is less than this
   /// many nats below it gets `translation::other_reading` and a warning; 0: never. Chosen on
   /// validation sentences (docs/training.md, "How sure a reading is").
-  float unsure_margin = 1.5f;
+  float unsure_margin = 0.5f;
 };
 
 class pipeline {
