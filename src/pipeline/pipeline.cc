@@ -2,12 +2,12 @@
 #include "lang2ltl/pipeline/pipeline.hh"
 
 #include <algorithm>
-#include <cstdio>
-#include <optional>
 #include <atomic>
 #include <cctype>
+#include <cstdio>
 #include <exception>
 #include <mutex>
+#include <optional>
 #include <thread>
 #include <unordered_map>
 

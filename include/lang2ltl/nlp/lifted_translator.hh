@@ -33,7 +33,8 @@ struct lifted_translation {
   float log_prob = 0;                ///< the program's (grammar-renormalized) log-probability
   /// The other programs the beam finished, best first, one per formula text that differs from
   /// `ltl` and from the ones before (a text may still have the same language). Empty with
-  /// greedy decoding. `log_prob - alternatives[0].log_prob` is the margin of the reading.
+  /// greedy decoding. `log_prob - alternatives[0].log_prob` is the margin over the next formula
+  /// text (the pipeline's `other_reading` skips texts of the same language).
   std::vector<lifted_alternative> alternatives;
 };
 

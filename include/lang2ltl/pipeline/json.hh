@@ -23,7 +23,6 @@ namespace lang2ltl::pipeline {
 /// "warnings"}. One line, no trailing newline.
 std::string translation_json(const translation& t);
 
-
 /// `plan --json` for formula `f` on `map`: the translation's fields when `t` is given, plus
 /// {"status": "plan" | "unsat", "prefix", "cycle", "visits", "reason", "cause", "conflict",
 /// "obstacles", "missing_propositions", "warnings", "length", "optimal"}; the node
