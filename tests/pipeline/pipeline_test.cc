@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The pipeline with the shipped models: lifting (letters by first mention, articles, pronouns,
 // the same landmark named twice), grounding outcomes (grounded, ambiguous, unknown), the
-// grounded formula, bad input, and batches in order.
+// grounded formula, bad input, batches in order, and the other reading of an unsure translation.
 #include "lang2ltl/pipeline/pipeline.hh"
 
 #include <gtest/gtest.h>
@@ -168,8 +168,6 @@ TEST(Pipeline, BatchesKeepTheOrderAndFlagBadLines) {
   EXPECT_FALSE(out[1].warnings.empty());
 }
 
-}  // namespace
-
 TEST(Pipeline, AnotherReadingCloseToTheBestIsReportedWithItsReadBack) {
   // unsure_margin decides: at 0 nothing is flagged; with a wide margin the best other reading of
   // another language is reported, read back, warned about and written to JSON.
@@ -205,3 +203,5 @@ TEST(Pipeline, AnotherReadingCloseToTheBestIsReportedWithItsReadBack) {
   const auto d = pl::pipeline(shipped()).translate(command, &house());
   if (d.other_reading) EXPECT_LT(d.other_reading->margin, pl::pipeline_options{}.unsure_margin);
 }
+
+}  // namespace
