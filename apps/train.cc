@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "commands.hh"
+#include "lang2ltl/data/synthetic.hh"
 #ifdef L2L_HAVE_TRAINING
 #  include "training/train_lifted.hh"
 #endif
@@ -19,7 +20,8 @@ struct train_args {
        reversed_lists = false;
   int threads = 1, epochs = 8, batch = 64, compositions = 1000, repeat = 2;
   int synthetic = 10000, min_type = 120, validation = 0;
-  float short_parts = 0, shared_places = 0, either = 0, reused_places = 0.1f;
+  float short_parts = 0, shared_places = 0, either = 0,
+        reused_places = static_cast<float>(data::synth_options{}.reused_places);
   std::string vectors;
   unsigned long seed = 1;
 };

@@ -15,6 +15,7 @@
 #include "lang2ltl/automata/equivalence.hh"
 #include "lang2ltl/data/lifted_dataset.hh"
 #include "lang2ltl/data/splits.hh"
+#include "lang2ltl/data/synthetic.hh"
 #include "lang2ltl/ltl/patterns.hh"
 #include "lang2ltl/nlp/program.hh"
 #include "lang2ltl/nlp/tokenizer.hh"
@@ -56,7 +57,7 @@ struct corpus_options {
   /// held-out (pattern, n) pairs and types excluded (data::exclude_held_out).
   int synthetic = 0;
   double synthetic_composition_rate = 0.25;  ///< share of those that are 2-3 pattern compositions
-  double synthetic_reused_places = 0.1;      ///< data::synth_options::reused_places
+  double synthetic_reused_places = data::synth_options{}.reused_places;
   /// Human rows of a pattern type with few rows are repeated until the type has at least this
   /// many examples per epoch (0: no upsampling beyond human_repeat).
   int min_type_examples = 0;

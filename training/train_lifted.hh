@@ -10,6 +10,7 @@
 #include <iosfwd>
 #include <string>
 
+#include "lang2ltl/data/synthetic.hh"
 #include "lang2ltl/nlp/program.hh"
 
 namespace lang2ltl::training {
@@ -45,7 +46,7 @@ struct train_options {
   int synthetic = 10000;         ///< commands from data::synthesizer (held-out material excluded)
   float synthetic_composition_rate = 0.25f;  ///< share of those that are compositions
   /// chance a later composition part names only earlier places (data::synth_options)
-  float synthetic_reused_places = 0.1f;
+  float synthetic_reused_places = static_cast<float>(data::synth_options{}.reused_places);
   int min_type_examples = 120;   ///< upsample rare pattern types to this many examples per epoch
   /// Distinct human training sentences held out as a validation set (scored after every epoch,
   /// equivalence verdicts; never trained on). 0: none.

@@ -260,7 +260,7 @@ int train_lifted(const train_options& o, std::ostream& log) {
     meta["oov_map_options"] = std::to_string(o.oov_words) + " " + std::to_string(o.oov_min_cosine);
   }
   meta["synthetic"] = std::to_string(o.synthetic);
-  if (o.synthetic_reused_places != 0.1f)
+  if (o.synthetic_reused_places != train_options{}.synthetic_reused_places)
     meta["synthetic_reused_places"] = std::to_string(o.synthetic_reused_places);
   meta["min_type_examples"] = std::to_string(o.min_type_examples);
   meta["validation"] = std::to_string(corp.validation.size());
