@@ -223,6 +223,15 @@ int main(int argc, char** argv) {
       std::cerr << "wrote " << argv[2] << ": member " << k << " of " << argv[3] << "\n";
       return 0;
     }
+    if (what == "float16" && argc == 4) {
+      // float16 OUT IN : IN with every tensor stored as float16 (half the bytes; docs/formats/weights.md)
+      auto w = model::load_weights(argv[3]);
+      model::store_as(w, model::tensor_storage::float16);
+      model::save_weights(w, argv[2]);
+      auto tr = nlp::load_lifted_translator(argv[2]);  // checks it loads
+      std::cerr << "wrote " << argv[2] << ": " << tr.ensemble_size() << " member(s) stored as float16\n";
+      return 0;
+    }
     if (what == "evalfile" && argc >= 4) {
       // evalfile MODEL FILE [BEAM]: FILE has PATTERN<TAB>N<TAB>UTTERANCE<TAB>LTL lines
       auto tr = nlp::load_lifted_translator(argv[2]);

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -56,6 +57,46 @@ void put_str(std::string& out, std::string_view s) {
 }
 
 }  // namespace
+
+std::uint16_t float16_bits(float x) noexcept {
+  const auto u = std::bit_cast<std::uint32_t>(x);
+  const auto sign = static_cast<std::uint16_t>((u >> 16) & 0x8000u);
+  const std::uint32_t magnitude = u & 0x7fffffffu;
+  if (magnitude >= 0x7f800000u) return sign | (magnitude > 0x7f800000u ? 0x7e00u : 0x7c00u);
+  const int exponent = static_cast<int>(magnitude >> 23) - 127;
+  if (exponent < -25) return sign;  // below half the least subnormal (float32 subnormals too)
+  const std::uint32_t significand = (magnitude & 0x7fffffu) | 0x800000u;  // 24 bits
+  // binary16 keeps 11 significant bits of a normal value; a subnormal's unit is 2^-24
+  const int dropped = exponent >= -14 ? 13 : 13 + (-14 - exponent);
+  std::uint32_t kept = significand >> dropped;
+  const std::uint32_t rest = significand & ((1u << dropped) - 1);
+  const std::uint32_t halfway = 1u << (dropped - 1);
+  if (rest > halfway || (rest == halfway && (kept & 1u))) ++kept;
+  if (exponent < -14) return static_cast<std::uint16_t>(sign | kept);  // 0x400 is the least normal
+  std::uint32_t biased = static_cast<std::uint32_t>(exponent + 15);
+  if (kept == 0x800u) {  // rounding carried into the exponent
+    kept = 0x400u;
+    ++biased;
+  }
+  if (biased >= 31) return sign | 0x7c00u;
+  return static_cast<std::uint16_t>(sign | (biased << 10) | (kept & 0x3ffu));
+}
+
+float float16_value(std::uint16_t bits) noexcept {
+  const std::uint32_t sign = static_cast<std::uint32_t>(bits & 0x8000u) << 16;
+  const std::uint32_t biased = (bits >> 10) & 0x1fu;
+  const std::uint32_t fraction = bits & 0x3ffu;
+  if (biased == 31) return std::bit_cast<float>(sign | 0x7f800000u | (fraction << 13));
+  if (biased == 0) {
+    const float v = std::ldexp(static_cast<float>(fraction), -24);
+    return sign ? -v : v;
+  }
+  return std::bit_cast<float>(sign | ((biased + 112u) << 23) | (fraction << 13));
+}
+
+void store_as(weights& w, tensor_storage storage) noexcept {
+  for (auto& [name, t] : w.tensors) t.stored_as = storage;
+}
 
 std::int64_t tensor::numel() const noexcept {
   std::int64_t n = 1;
@@ -120,12 +161,24 @@ weights parse_weights(std::string_view bytes) {
     tensor t;
     for (std::uint32_t d = 0; d < ndim; ++d) t.shape.push_back(r.u32());
     auto dtype = r.u32();
-    if (dtype != 0) report_model_error("tensor '" + name + "': unknown dtype");
+    if (dtype > static_cast<std::uint32_t>(tensor_storage::float16))
+      report_model_error("tensor '" + name + "': unknown dtype " + std::to_string(dtype));
+    t.stored_as = static_cast<tensor_storage>(dtype);
     auto n = static_cast<std::size_t>(t.numel());
-    r.need(n * 4);
     t.data.resize(n);
-    std::memcpy(t.data.data(), bytes.data() + r.pos, n * 4);
-    r.pos += n * 4;
+    if (t.stored_as == tensor_storage::float32) {
+      r.need(n * 4);
+      std::memcpy(t.data.data(), bytes.data() + r.pos, n * 4);
+      r.pos += n * 4;
+    } else {
+      r.need(n * 2);
+      for (std::size_t i = 0; i < n; ++i) {
+        std::uint16_t h;
+        std::memcpy(&h, bytes.data() + r.pos + 2 * i, 2);
+        t.data[i] = float16_value(h);
+      }
+      r.pos += n * 2;
+    }
     w.tensors.emplace(std::move(name), std::move(t));
   }
   if (r.pos != bytes.size()) report_model_error("trailing bytes after the last tensor");
@@ -145,8 +198,19 @@ std::string serialize_weights(const weights& w) {
     put_str(out, name);
     put_u32(out, static_cast<std::uint32_t>(t.shape.size()));
     for (auto d : t.shape) put_u32(out, static_cast<std::uint32_t>(d));
-    put_u32(out, 0);
-    out.append(reinterpret_cast<const char*>(t.data.data()), t.data.size() * 4);
+    put_u32(out, static_cast<std::uint32_t>(t.stored_as));
+    if (t.stored_as == tensor_storage::float32) {
+      out.append(reinterpret_cast<const char*>(t.data.data()), t.data.size() * 4);
+      continue;
+    }
+    for (float x : t.data) {
+      if (!(std::abs(x) <= 65504.0f))
+        report_model_error("tensor '" + name + "' holds " + std::to_string(x) + ", which float16 cannot store");
+      const std::uint16_t h = float16_bits(x);
+      char buf[2];
+      std::memcpy(buf, &h, 2);
+      out.append(buf, 2);
+    }
   }
   return out;
 }

@@ -145,6 +145,77 @@ TEST(Weights, RoundTripAndRejectsDamage) {
   EXPECT_THROW(load_weights("/nonexistent/model.l2lw"), error);
 }
 
+TEST(Weights, Float16BitsAreTheNearestHalfTiesToEven) {
+  EXPECT_EQ(float16_bits(1.0f), 0x3c00);
+  EXPECT_EQ(float16_bits(-2.0f), 0xc000);
+  EXPECT_EQ(float16_bits(65504.0f), 0x7bff);              // the largest finite half
+  EXPECT_EQ(float16_bits(65520.0f), 0x7c00);              // halfway to the next: rounds to inf
+  EXPECT_EQ(float16_bits(std::ldexp(1.0f, -14)), 0x0400);  // the least normal
+  EXPECT_EQ(float16_bits(std::ldexp(1.0f, -24)), 0x0001);  // the least subnormal
+  EXPECT_EQ(float16_bits(std::ldexp(1.0f, -25)), 0x0000);  // halfway to it: ties to even
+  EXPECT_EQ(float16_bits(std::ldexp(3.0f, -26)), 0x0001);
+  EXPECT_EQ(float16_bits(1.0f + std::ldexp(1.0f, -11)), 0x3c00);      // tie, even below
+  EXPECT_EQ(float16_bits(1.0f + std::ldexp(3.0f, -11)), 0x3c02);      // tie, even above
+  EXPECT_EQ(float16_bits(-0.0f), 0x8000);
+  EXPECT_TRUE(std::isnan(float16_value(float16_bits(std::nanf("")))));
+  // every half survives the round trip
+  for (std::uint32_t h = 0; h < 0x10000; ++h) {
+    const auto bits = static_cast<std::uint16_t>(h);
+    if ((bits & 0x7c00) == 0x7c00 && (bits & 0x3ff)) continue;  // NaN payloads
+    ASSERT_EQ(float16_bits(float16_value(bits)), bits) << h;
+  }
+  // oracle: no half lies nearer than the chosen one (neighbours by bit pattern)
+  std::uint32_t state = 12345;
+  for (int i = 0; i < 200000; ++i) {
+    state = state * 1664525u + 1013904223u;
+    const float x = std::ldexp(static_cast<float>(state >> 8) / 16777216.0f - 0.5f,
+                               static_cast<int>(state % 40) - 28);
+    const std::uint16_t h = float16_bits(x);
+    const double err = std::abs(static_cast<double>(float16_value(h)) - x);
+    for (int d : {-1, 1}) {
+      const auto n = static_cast<std::uint16_t>((h & 0x7fff) + d);
+      if ((h & 0x7fff) == 0 && d < 0) continue;
+      if ((n & 0x7c00) == 0x7c00) continue;
+      const double other = std::abs(static_cast<double>(float16_value(static_cast<std::uint16_t>(n | (h & 0x8000)))) - x);
+      ASSERT_LE(err, other) << x;
+      if (err == other) ASSERT_EQ(h & 1, 0) << x << " is a tie";
+    }
+  }
+}
+
+TEST(Weights, Float16StorageHalvesTheTensorBytes) {
+  weights w;
+  w.meta["k"] = "v";
+  w.tensors["a"] = tensor{{4}, {1.0f, -0.1f, 3.14159f, 1e-6f}};
+  w.tensors["b"] = tensor{{2}, {0.1f, 0.2f}};
+  const auto full = serialize_weights(w);
+  w.tensors["a"].stored_as = tensor_storage::float16;
+  const auto half = serialize_weights(w);
+  EXPECT_EQ(full.size() - half.size(), 4u * 2u);
+  const auto back = parse_weights(half);
+  EXPECT_EQ(back.tensors.at("a").stored_as, tensor_storage::float16);
+  EXPECT_EQ(back.tensors.at("b").stored_as, tensor_storage::float32);
+  EXPECT_EQ(back.tensors.at("b").data, w.tensors.at("b").data);
+  for (std::size_t i = 0; i < 4; ++i) {
+    const float x = w.tensors.at("a").data[i];
+    EXPECT_EQ(back.tensors.at("a").data[i], float16_value(float16_bits(x)));
+    EXPECT_NEAR(back.tensors.at("a").data[i], x, std::abs(x) * 1e-3 + 1e-7);
+  }
+  EXPECT_EQ(serialize_weights(back), half);  // read back, written again: the same bytes
+  EXPECT_THROW(parse_weights(half.substr(0, half.size() - 1)), error);
+  // tensor "a": name length 1, "a", ndim 1, dimension 4, dtype 1 (float16)
+  const std::string header("\x01\0\0\0a\x01\0\0\0\x04\0\0\0\x01\0\0\0", 17);
+  auto unknown = half;
+  const auto at = unknown.find(header);
+  ASSERT_NE(at, std::string::npos);
+  unknown[at + 13] = 7;
+  EXPECT_THROW(parse_weights(unknown), error);
+  w.tensors["a"].data[2] = 70000.0f;
+  EXPECT_THROW(serialize_weights(w), error);
+  w.tensors["a"].data[2] = std::nanf("");
+  EXPECT_THROW(serialize_weights(w), error);
+}
+
 TEST(Weights, EnsemblesSplitAndJoin) {
   auto single = [](const std::string& tag, float x) {
     weights w;

@@ -2,9 +2,9 @@
 #pragma once
 /// \file
 /// Model weights (model stage): named float32 tensors plus string metadata (configuration,
-/// vocabularies), in the project's own binary format (docs/formats/weights.md). Written by the
-/// libtorch trainer, read by the lean inference path. Entry points: `load_weights`,
-/// `parse_weights`, `serialize_weights`, `ensemble_members`.
+/// vocabularies), in the project's own binary format (docs/formats/weights.md), each tensor
+/// stored as float32 or float16. Written by the libtorch trainer, read by the lean inference
+/// path. Entry points: `load_weights`, `parse_weights`, `serialize_weights`, `ensemble_members`.
 
 #include <cstdint>
 #include <map>
@@ -18,10 +18,19 @@ namespace lang2ltl::model {
 /// The format version `serialize_weights` writes; `parse_weights` reads versions 1..this.
 inline constexpr std::uint32_t weights_format_version = 1;
 
+/// How a tensor's values lie in a file (the format's `dtype`); in memory they are float32.
+enum class tensor_storage : std::uint32_t {
+  float32 = 0,
+  float16 = 1,  ///< IEEE 754 binary16, rounded to nearest even: half the bytes
+};
+
 /// A dense row-major float32 tensor.
 struct tensor {
   std::vector<std::int64_t> shape;
   std::vector<float> data;
+  /// How `serialize_weights` writes it (`parse_weights` sets what the file had). Values stored
+  /// as float16 read back rounded to it.
+  tensor_storage stored_as = tensor_storage::float32;
 
   std::int64_t numel() const noexcept;
   std::int64_t dim(std::size_t i) const { return shape.at(i); }
@@ -46,8 +55,18 @@ struct weights {
 /// or truncated data.
 weights parse_weights(std::string_view bytes);
 
-/// The file bytes for `w` (little-endian, version `weights_format_version`).
+/// The file bytes for `w` (little-endian, version `weights_format_version`). Throws
+/// error{kind::model} when a tensor stored as float16 holds a value float16 cannot (not
+/// finite, or beyond ±65504).
 std::string serialize_weights(const weights& w);
+
+/// Marks every tensor of `w` to be stored as `storage`.
+void store_as(weights& w, tensor_storage storage) noexcept;
+
+/// IEEE 754 binary16 bits of `x`, rounded to nearest even (±inf beyond the range, NaN kept).
+std::uint16_t float16_bits(float x) noexcept;
+/// The float32 value of binary16 bits (exact).
+float float16_value(std::uint16_t bits) noexcept;
 
 /// Reads and parses a weights file; throws error{kind::io} when it cannot be read.
 weights load_weights(const std::string& path);
