@@ -598,6 +598,26 @@ double grounder::support(std::string_view expression) const {
   return got / static_cast<double>(words.size());
 }
 
+double grounder::anchor(std::string_view expression, std::uint32_t landmark) const {
+  return index_->anchor(expression, landmark);
+}
+
+bool grounder::names_type(std::string_view word, std::uint32_t landmark) const {
+  const index& ix = *index_;
+  for (const auto& w : ix.content(word))
+    for (const auto& lw : ix.entries.at(landmark).words)
+      if (lw.field == 1 && ix.sim(w, ix.vocab[lw.vocab]) >= 0.85) return true;
+  return false;
+}
+
+bool grounder::knows(std::string_view word) const {
+  const index& ix = *index_;
+  for (const auto& w : ix.content(word))
+    for (const auto& v : ix.vocab)
+      if (ix.sim(w, v) >= 0.85) return true;
+  return false;
+}
+
 resources load_resources(const std::string& dir, std::vector<std::string>* warnings) {
   resources r;
   const std::string lex = dir + "/lexicon.txt", vec = dir + "/vectors.bin";
@@ -613,6 +633,155 @@ resources load_resources(const std::string& dir, std::vector<std::string>* warni
   }
   return r;
 }
+
+namespace {
+
+/// The RER tokens of `command` that lie inside [begin, end).
+std::vector<rer::token> tokens_in(const std::vector<rer::token>& toks, std::size_t begin, std::size_t end) {
+  std::vector<rer::token> out;
+  for (const auto& t : toks)
+    if (t.begin >= begin && t.end <= end) out.push_back(t);
+  return out;
+}
+
+bool is_article(std::string_view w) { return w == "the" || w == "a" || w == "an"; }
+
+/// True when no word of the map matches `word` at all (grounder::support 0) and it is not a
+/// word that only links or counts.
+bool unknown_to_map(const grounder& g, const std::string& word) {
+  return !in(k_stop, word) && !is_article(word) && !g.knows(word);
+}
+
+void set_bounds(rer::span& s, std::string_view command, std::size_t begin, std::size_t end) {
+  s.begin = begin;
+  s.end = end;
+  s.text = std::string(command.substr(begin, end - begin));
+}
+
+/// Words in front of an expression that the map does not know ("the response to" a building
+/// called CPCC Library; "Find" at the command's start): cut off when what is left grounds to
+/// the same landmark. A cut ends in a linking word ("to", "of") or is the command's first word,
+/// so that a modifier the map lacks ("the tall tower") stays.
+void trim_unknown_lead(std::string_view command, const std::vector<rer::token>& toks,
+                       rer::span& s, const grounder& g) {
+  const auto whole = g.ground(s.text);
+  if (whole.best.score > 1.0) return;  // an exact name
+  const auto ts = tokens_in(toks, s.begin, s.end);
+  std::size_t cut = 0;
+  bool unknown_seen = false;  // a word of the prefix that is neither a stop word nor the map's
+  for (std::size_t k = 1; k < ts.size(); ++k) {
+    const std::string w = lower_copy(command.substr(ts[k - 1].begin, ts[k - 1].end - ts[k - 1].begin));
+    const bool stop = in(k_stop, w) || is_article(w);  // k_stop lacks "a" (a placeholder letter)
+    if (!stop && !unknown_to_map(g, w)) break;  // a word of the map: keep it
+    if (!stop) unknown_seen = true;
+    const bool first_of_command = k == 1 && !stop && s.begin == toks.front().begin;
+    const bool links = w == "to" || w == "of" || w == "for" || w == "from";
+    if (!(links && unknown_seen) && !first_of_command) continue;
+    const std::string next = lower_copy(command.substr(ts[k].begin, ts[k].end - ts[k].begin));
+    if (in(k_stop, next) && !is_article(next)) continue;
+    const auto rest = g.ground(command.substr(ts[k].begin, s.end - ts[k].begin));
+    if (rest.result == outcome::grounded && (whole.result != outcome::grounded || rest.best.key == whole.best.key))
+      cut = k;
+  }
+  if (cut == 0) return;
+  set_bounds(s, command, ts[cut].begin, s.end);
+  s.note = "trimmed: words the map does not know";
+}
+
+/// A last word the map does not know ("... and Dumb consecutively"), cut off when the rest
+/// grounds to the same landmark.
+void trim_unknown_tail(std::string_view command, const std::vector<rer::token>& toks,
+                       rer::span& s, const grounder& g) {
+  const auto ts = tokens_in(toks, s.begin, s.end);
+  if (ts.size() < 2) return;
+  const auto whole = g.ground(s.text);
+  if (whole.best.score > 1.0) return;
+  const auto& last = ts.back();
+  const std::string w(command.substr(last.begin, last.end - last.begin));
+  if (std::isupper(static_cast<unsigned char>(w[0])) || !unknown_to_map(g, lower_copy(w))) return;
+  const auto end = ts[ts.size() - 2].end;
+  const auto rest = g.ground(command.substr(s.begin, end - s.begin));
+  if (rest.result != outcome::grounded || (whole.result == outcome::grounded && rest.best.key != whole.best.key))
+    return;
+  set_bounds(s, command, s.begin, end);
+  s.note = "trimmed: a last word the map does not know";
+}
+
+/// "<expression> on|at|along <street of the map>", the street untagged or tagged only in part
+/// ("christian spiritualist temple" on south sixth street): the expression takes the street.
+/// Returns the new end (s.end when nothing follows).
+std::size_t street_end(std::string_view command, const std::vector<rer::token>& toks,
+                       const rer::span& s, const grounder& g) {
+  std::size_t t = 0;
+  while (t < toks.size() && toks[t].begin < s.end) ++t;
+  if (t + 1 >= toks.size()) return s.end;
+  const std::string link = lower_copy(command.substr(toks[t].begin, toks[t].end - toks[t].begin));
+  if (link != "on" && link != "at" && link != "along") return s.end;
+  for (std::size_t n = std::min<std::size_t>(6, toks.size() - t - 1); n >= 1; --n) {
+    const auto from = toks[t + 1].begin;
+    auto to = toks[t + n].end;
+    while (to > from && !is_word_char(static_cast<unsigned char>(command[to - 1]))) --to;  // "street,"
+    if (g.is_street(command.substr(from, to - from))) return to;
+  }
+  return s.end;
+}
+
+/// Up to two words right after an expression that name its landmark's type ("NRG Park"
+/// locality: its place type): the expression takes them. Returns the new end.
+std::size_t described_end(std::string_view command, const std::vector<rer::token>& toks,
+                          const rer::span& s, std::size_t limit, const grounder& g) {
+  const auto here = g.ground(s.text);
+  if (here.result != outcome::grounded) return s.end;
+  std::size_t t = 0;
+  while (t < toks.size() && toks[t].begin < s.end) ++t;
+  std::size_t end = s.end;
+  for (std::size_t n = 0; n < 2 && t < toks.size() && toks[t].end <= limit; ++n, ++t) {
+    const auto gap = command.substr(end, toks[t].begin - end);
+    if (gap.find_first_not_of(' ') != std::string_view::npos) break;  // punctuation between
+    const std::string w = lower_copy(command.substr(toks[t].begin, toks[t].end - toks[t].begin));
+    if (in(k_stop, w) || in(k_task_words, w) || in(k_joint_words, w) || !g.names_type(w, here.best.landmark))
+      break;
+    const auto wider = g.ground(command.substr(s.begin, toks[t].end - s.begin));
+    if (wider.result != outcome::grounded || wider.best.key != here.best.key) break;
+    end = toks[t].end;
+  }
+  return end;
+}
+
+/// Two landmarks tagged as one ("Fiesta supermarket and Office Depot", "Five Guys Burgers and
+/// Fries to Office Depot stationery shop"): split at the linking word where both sides ground,
+/// to different landmarks, better than the whole. Landmark names with "and" stay whole.
+std::vector<rer::span> split_joined(std::string_view command, const std::vector<rer::token>& toks,
+                                    const rer::span& s, const grounder& g) {
+  const auto whole = g.ground(s.text);
+  if (whole.best.score > 1.0) return {s};
+  const auto ts = tokens_in(toks, s.begin, s.end);
+  double best = whole.result == outcome::grounded ? whole.best.score : 0;
+  std::size_t at = 0;
+  for (std::size_t k = 1; k + 1 < ts.size(); ++k) {
+    const std::string w = lower_copy(command.substr(ts[k].begin, ts[k].end - ts[k].begin));
+    if (w != "and" && w != "or" && w != "to" && w != "then") continue;
+    const auto a = g.ground(command.substr(s.begin, ts[k - 1].end - s.begin));
+    const auto b = g.ground(command.substr(ts[k + 1].begin, s.end - ts[k + 1].begin));
+    if (a.result != outcome::grounded || b.result != outcome::grounded || a.best.key == b.best.key) continue;
+    const double worse = std::min(a.best.score, b.best.score);
+    if (worse > best) {
+      best = worse;
+      at = k;
+    }
+  }
+  if (at == 0) return {s};
+  rer::span a = s, b = s;
+  set_bounds(a, command, s.begin, ts[at - 1].end);
+  set_bounds(b, command, ts[at + 1].begin, s.end);
+  a.note = b.note = "split: two landmarks";
+  auto rest = split_joined(command, toks, b, g);
+  std::vector<rer::span> out{a};
+  out.insert(out.end(), rest.begin(), rest.end());
+  return out;
+}
+
+}  // namespace
 
 void cross_check(std::string_view command, std::vector<rer::span>& spans, const grounder& g,
                  const cross_check_options& options) {
@@ -755,9 +924,11 @@ void cross_check(std::string_view command, std::vector<rer::span>& spans, const 
   {
     // "<expression> in/with/without/that is not ... <expression>" describing one landmark is one
     // expression ("the coffee machine" + "the kitchenette" of a machine located in the
-    // kitchenette; "the desk" + "wooden" in "the desk that is not wooden"): the whole grounds to
-    // a landmark that neither part grounds elsewhere.
+    // kitchenette; "the desk" + "wooden" in "the desk that is not wooden"; side by side, "Tribal
+    // Home (interiors)" + "furniture store"): the whole grounds to a landmark that neither part
+    // grounds elsewhere.
     auto is_joint = [&](std::string_view gap) {
+      if (gap == " ") return true;  // "Tribal Home (interiors)" + "furniture store"
       if (gap.empty() || gap.front() != ' ' || gap.back() != ' ') return false;
       const auto ws = words_of(gap);
       if (ws.empty()) return false;
@@ -788,6 +959,40 @@ void cross_check(std::string_view command, std::vector<rer::span>& spans, const 
       merged.push_back(std::move(s));
     }
     spans = std::move(merged);
+  }
+  if (options.use_names) {
+    // Span edges the map speaks against: unknown words in front or at the end (also of spans
+    // joined above: "the response" + "to a building called X"), a street or the landmark's own
+    // type words left outside, two landmarks in one span.
+    const auto toks = rer::tokenize(command);
+    std::vector<span> refined;
+    for (auto& s : spans) {
+      if (s.kind != span_kind::expression) {
+        refined.push_back(std::move(s));
+        continue;
+      }
+      trim_unknown_lead(command, toks, s, g);
+      trim_unknown_tail(command, toks, s, g);
+      for (auto& part : split_joined(command, toks, s, g)) refined.push_back(std::move(part));
+    }
+    spans.clear();
+    for (std::size_t i = 0; i < refined.size(); ++i) {
+      span s = std::move(refined[i]);
+      if (s.kind == span_kind::expression) {
+        std::size_t end = street_end(command, toks, s, g);
+        if (end == s.end) {
+          const std::size_t limit = i + 1 < refined.size() ? refined[i + 1].begin : command.size();
+          end = described_end(command, toks, s, limit, g);
+        }
+        if (end != s.end) {
+          set_bounds(s, command, s.begin, end);
+          s.note = "widened over its street or type";
+          // spans the wider one now covers (a street tagged on its own) go
+          while (i + 1 < refined.size() && refined[i + 1].begin < end) ++i;
+        }
+      }
+      spans.push_back(std::move(s));
+    }
   }
   std::vector<span> out;
   for (auto& s : spans) {

@@ -180,6 +180,60 @@ TEST(Reg, CrossCheckWidensAddsAndDrops) {
   EXPECT_EQ(spans.back().antecedent, 2);
 }
 
+// The edges of tagged spans are fitted to the map: words it does not know in front or behind go,
+// its streets and the landmark's type words after a span come in, two landmarks in one span
+// are split, and names that hold "and" or a modifier the map lacks stay as they are.
+TEST(Reg, CrossCheckFitsSpanEdgesToTheMap) {
+  maps::semantic_map m("town");
+  m.add_landmark("Corner Bakery", {{"shop", "bakery"}});
+  m.add_landmark("Harbor Lot", {{"amenity", "parking"}});
+  m.add_landmark("Quill Books", {{"shop", "books"}, {"addr:street", "Linden Avenue"}});
+  m.add_landmark("Maple Hall", {{"place", "locality"}});
+  m.add_landmark("Smith and Wollensky", {{"amenity", "restaurant"}});
+  m.add_landmark("Clock Tower", {{"tourism", "attraction"}});
+  grounder g(m, have_resources() ? shared_resources() : resources{});
+  auto check = [&](const std::string& cmd, std::vector<std::string> tagged) {
+    std::vector<rer::span> spans;
+    std::size_t from = 0;
+    for (const auto& t : tagged) {
+      rer::span x;
+      x.begin = cmd.find(t, from);
+      EXPECT_NE(x.begin, std::string::npos) << t;
+      x.end = x.begin + t.size();
+      x.text = t;
+      from = x.end;
+      spans.push_back(x);
+    }
+    cross_check(cmd, spans, g);
+    std::vector<std::string> got;
+    for (const auto& s : spans) got.push_back(s.text);
+    return got;
+  };
+  using texts = std::vector<std::string>;
+  // "the response" + "to" + the bakery is joined as one description, then trimmed to the place
+  EXPECT_EQ(check("always the response to the Corner Bakery is Harbor Lot in the next time step",
+                  {"the response", "the Corner Bakery", "Harbor Lot"}),
+            (texts{"the Corner Bakery", "Harbor Lot"}));
+  // a verb at the command's start goes; the street after "on", untagged and lower-case, comes in
+  EXPECT_EQ(check("Find Quill Books on linden avenue, then Harbor Lot", {"Find Quill Books", "Harbor Lot"}),
+            (texts{"Quill Books on linden avenue", "Harbor Lot"}));
+  // the street tagged on its own, in part, is taken in whole
+  EXPECT_EQ(check("go to the bookshop on linden avenue", {"the bookshop", "avenue"}),
+            (texts{"the bookshop on linden avenue"}));
+  // the landmark's own type after its name
+  EXPECT_EQ(check("visit Maple Hall locality twice", {"Maple Hall"}), (texts{"Maple Hall locality"}));
+  // a last word the map does not know
+  EXPECT_EQ(check("visit Corner Bakery and Clock Tower consecutively", {"Corner Bakery", "Clock Tower consecutively"}),
+            (texts{"Corner Bakery", "Clock Tower"}));
+  // two landmarks in one span; a name with "and" stays whole
+  EXPECT_EQ(check("go to Corner Bakery and Harbor Lot", {"Corner Bakery and Harbor Lot"}),
+            (texts{"Corner Bakery", "Harbor Lot"}));
+  EXPECT_EQ(check("go to Smith and Wollensky then Harbor Lot", {"Smith and Wollensky", "Harbor Lot"}),
+            (texts{"Smith and Wollensky", "Harbor Lot"}));
+  // a modifier the map lacks, inside the command, stays
+  EXPECT_EQ(check("go to the tall clock tower", {"the tall clock tower"}), (texts{"the tall clock tower"}));
+}
+
 /// Held-out city commands (lifted evaluation rows over the held-out databases) with the map.
 struct held_out_set {
   std::vector<rer::database> dbs;

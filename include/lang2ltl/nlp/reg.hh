@@ -74,6 +74,16 @@ class grounder {
   /// Share (0..1, weighted) of the expression's content words that match some word of the map.
   double support(std::string_view expression) const;
 
+  /// How well one word of `expression` names `landmark` (its name, type or an attribute) by
+  /// more than vector relatedness, 0..1: the anchor test of `ground`.
+  double anchor(std::string_view expression, std::uint32_t landmark) const;
+  /// True when `word` names a type of `landmark` (its amenity, shop, place, ... value, or a
+  /// synonym), not only a word of its name or attributes.
+  bool names_type(std::string_view word, std::uint32_t landmark) const;
+  /// True when the map has the word itself, a base form, a frequent synonym or a derivation of
+  /// it (vector relatedness and spelling likeness do not count).
+  bool knows(std::string_view word) const;
+
   /// The names of landmark i (key and alternative names from brand, short_name, ...).
   const std::vector<std::string>& names(std::uint32_t landmark) const;
   /// True when `text` (leading article ignored, case-insensitive) is a street of the map.
