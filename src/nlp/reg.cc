@@ -688,17 +688,20 @@ void trim_unknown_lead(std::string_view command, const std::vector<rer::token>& 
   s.note = "trimmed: words the map does not know";
 }
 
-/// A last word the map does not know ("... and Dumb consecutively"), cut off when the rest
-/// grounds to the same landmark.
+/// A last word the map does not know ("... and Dumb consecutively") or a linking word ("... and
+/// Dumb with"), cut off when the rest grounds to the same landmark.
 void trim_unknown_tail(std::string_view command, const std::vector<rer::token>& toks,
                        rer::span& s, const grounder& g) {
   const auto ts = tokens_in(toks, s.begin, s.end);
   if (ts.size() < 2) return;
   const auto whole = g.ground(s.text);
-  if (whole.best.score > 1.0) return;
   const auto& last = ts.back();
   const std::string w(command.substr(last.begin, last.end - last.begin));
-  if (std::isupper(static_cast<unsigned char>(w[0])) || !unknown_to_map(g, lower_copy(w))) return;
+  const std::string lw = lower_copy(w);
+  const bool linking = in(k_joint_words, lw) || lw == "and" || lw == "or";
+  if (!linking && (whole.best.score > 1.0 || std::isupper(static_cast<unsigned char>(w[0])) ||
+                   !unknown_to_map(g, lw)))
+    return;
   const auto end = ts[ts.size() - 2].end;
   const auto rest = g.ground(command.substr(s.begin, end - s.begin));
   if (rest.result != outcome::grounded || (whole.result == outcome::grounded && rest.best.key != whole.best.key))

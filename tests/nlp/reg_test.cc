@@ -225,6 +225,8 @@ TEST(Reg, CrossCheckFitsSpanEdgesToTheMap) {
   // a last word the map does not know
   EXPECT_EQ(check("visit Corner Bakery and Clock Tower consecutively", {"Corner Bakery", "Clock Tower consecutively"}),
             (texts{"Corner Bakery", "Clock Tower"}));
+  EXPECT_EQ(check("visit Corner Bakery with Clock Tower", {"Corner Bakery with", "Clock Tower"}),
+            (texts{"Corner Bakery", "Clock Tower"}));
   // two landmarks in one span; a name with "and" stays whole
   EXPECT_EQ(check("go to Corner Bakery and Harbor Lot", {"Corner Bakery and Harbor Lot"}),
             (texts{"Corner Bakery", "Harbor Lot"}));
