@@ -997,6 +997,41 @@ void cross_check(std::string_view command, std::vector<rer::span>& spans, const 
       spans.push_back(std::move(s));
     }
   }
+  if (options.use_names) {
+    // "the locality": an article and a word naming the type of one landmark, which the tagger
+    // did not take for a place (a type has no capital letters to go by).
+    const auto toks = rer::tokenize(command);
+    std::vector<span> added;
+    for (std::size_t t = 0; t + 1 < toks.size(); ++t) {
+      const std::string art = lower_copy(command.substr(toks[t].begin, toks[t].end - toks[t].begin));
+      if (!is_article(art)) continue;
+      const auto& word = toks[t + 1];
+      const std::string w = lower_copy(command.substr(word.begin, word.end - word.begin));
+      if (!std::all_of(w.begin(), w.end(), [](char c) { return std::isalpha(static_cast<unsigned char>(c)); }) ||
+          in(k_stop, w) || in(k_task_words, w) || in(k_joint_words, w))
+        continue;
+      const bool covered = std::any_of(spans.begin(), spans.end(), [&](const span& x) {
+        return x.begin < word.end && toks[t].begin < x.end;
+      });
+      if (covered) continue;
+      if (t + 2 < toks.size() && word.end == toks[t + 2].begin - 1) {
+        // the phrase goes on with a word of the map ("the parking lot"): not this rule's case
+        const std::string after = lower_copy(command.substr(toks[t + 2].begin, toks[t + 2].end - toks[t + 2].begin));
+        if (!in(k_stop, after) && g.knows(after)) continue;
+      }
+      const std::string text(command.substr(toks[t].begin, word.end - toks[t].begin));
+      const auto gr = g.ground(text);
+      if (gr.result != outcome::grounded || !g.names_type(w, gr.best.landmark)) continue;
+      span x;
+      set_bounds(x, command, toks[t].begin, word.end);
+      x.note = "added: a landmark type the tagger missed";
+      added.push_back(std::move(x));
+    }
+    if (!added.empty()) {
+      for (auto& x : added) spans.push_back(std::move(x));
+      std::sort(spans.begin(), spans.end(), [](const span& x, const span& y) { return x.begin < y.begin; });
+    }
+  }
   std::vector<span> out;
   for (auto& s : spans) {
     if (s.kind != span_kind::expression) continue;

@@ -182,7 +182,8 @@ TEST(Reg, CrossCheckWidensAddsAndDrops) {
 
 // The edges of tagged spans are fitted to the map: words it does not know in front or behind go,
 // its streets and the landmark's type words after a span come in, two landmarks in one span
-// are split, and names that hold "and" or a modifier the map lacks stay as they are.
+// are split, an untagged "the <type of one landmark>" is added, and names that hold "and" or a
+// modifier the map lacks stay as they are.
 TEST(Reg, CrossCheckFitsSpanEdgesToTheMap) {
   maps::semantic_map m("town");
   m.add_landmark("Corner Bakery", {{"shop", "bakery"}});
@@ -232,6 +233,10 @@ TEST(Reg, CrossCheckFitsSpanEdgesToTheMap) {
             (texts{"Corner Bakery", "Harbor Lot"}));
   EXPECT_EQ(check("go to Smith and Wollensky then Harbor Lot", {"Smith and Wollensky", "Harbor Lot"}),
             (texts{"Smith and Wollensky", "Harbor Lot"}));
+  // a landmark's type after an article, untagged: added; not when the phrase goes on with a
+  // word of the map ("the parking lot" is the tagger's to find)
+  EXPECT_EQ(check("go to the locality, then Harbor Lot", {"Harbor Lot"}), (texts{"the locality", "Harbor Lot"}));
+  EXPECT_EQ(check("go to the parking lot", {}), (texts{}));
   // a modifier the map lacks, inside the command, stays
   EXPECT_EQ(check("go to the tall clock tower", {"the tall clock tower"}), (texts{"the tall clock tower"}));
 }
