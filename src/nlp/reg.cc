@@ -5,7 +5,9 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "lang2ltl/data/grounded.hh"
 
@@ -182,6 +184,13 @@ struct grounder::index {
   std::unordered_map<std::string, std::uint32_t> vocab_ids;
   std::vector<std::string> cuisine_words;  ///< every cuisine word of the map
   std::vector<std::string> streets;        ///< normalized addr:street values
+  /// The map's words as `knows` matches them: spellings and base forms, WordNet senses (all and
+  /// frequent), lemmas and derivations.
+  struct {
+    std::unordered_set<std::string> forms;
+    std::unordered_set<std::uint32_t> senses, primary;
+    std::unordered_set<int> lemmas, derived;
+  } known;
   std::vector<std::string> warnings;
   std::vector<float> scratch;
 
@@ -438,6 +447,16 @@ grounder::grounder(const maps::semantic_map& map, resources res, grounder_option
     (void)li++;
     ix.entries.push_back(std::move(e));
   }
+  // what `knows` looks words up in
+  for (const auto& v : ix.vocab) {
+    ix.known.forms.insert(v.text);
+    ix.known.forms.insert(v.forms.begin(), v.forms.end());
+    if (v.kind == colour) ix.known.forms.insert(std::string(canonical_colour(v.text)));
+    ix.known.senses.insert(v.senses.begin(), v.senses.end());
+    ix.known.primary.insert(v.primary.begin(), v.primary.end());
+    ix.known.lemmas.insert(v.lemmas.begin(), v.lemmas.end());
+    ix.known.derived.insert(v.derived.begin(), v.derived.end());
+  }
 }
 
 grounder::~grounder() = default;
@@ -611,10 +630,19 @@ bool grounder::names_type(std::string_view word, std::uint32_t landmark) const {
 }
 
 bool grounder::knows(std::string_view word) const {
-  const index& ix = *index_;
-  for (const auto& w : ix.content(word))
-    for (const auto& v : ix.vocab)
-      if (ix.sim(w, v) >= 0.85) return true;
+  // `sim` of 0.85 and more without the vectors and spellings: the same word or base form, a
+  // colour's canonical name, a synonym through a frequent sense, a derivation
+  const auto& k = index_->known;
+  auto any_in = [](const auto& xs, const auto& set) {
+    return std::any_of(xs.begin(), xs.end(), [&](const auto& x) { return set.count(x) > 0; });
+  };
+  for (const auto& w : index_->content(word)) {
+    if (k.forms.count(w.text) || any_in(w.forms, k.forms)) return true;
+    if (w.kind == colour && k.forms.count(std::string(canonical_colour(w.text)))) return true;
+    if (w.kind == colour) continue;  // colours match only colours
+    if (any_in(w.primary, k.senses) || any_in(w.senses, k.primary)) return true;
+    if (any_in(w.derived, k.lemmas) || any_in(w.lemmas, k.derived)) return true;
+  }
   return false;
 }
 
@@ -664,9 +692,8 @@ void set_bounds(rer::span& s, std::string_view command, std::size_t begin, std::
 /// so that a modifier the map lacks ("the tall tower") stays.
 void trim_unknown_lead(std::string_view command, const std::vector<rer::token>& toks,
                        rer::span& s, const grounder& g) {
-  const auto whole = g.ground(s.text);
-  if (whole.best.score > 1.0) return;  // an exact name
   const auto ts = tokens_in(toks, s.begin, s.end);
+  std::optional<grounding> whole;  // grounded only when a cut is possible
   std::size_t cut = 0;
   bool unknown_seen = false;  // a word of the prefix that is neither a stop word nor the map's
   for (std::size_t k = 1; k < ts.size(); ++k) {
@@ -679,8 +706,12 @@ void trim_unknown_lead(std::string_view command, const std::vector<rer::token>& 
     if (!(links && unknown_seen) && !first_of_command) continue;
     const std::string next = lower_copy(command.substr(ts[k].begin, ts[k].end - ts[k].begin));
     if (in(k_stop, next) && !is_article(next)) continue;
+    if (!whole) {
+      whole = g.ground(s.text);
+      if (whole->best.score > 1.0) return;  // an exact name
+    }
     const auto rest = g.ground(command.substr(ts[k].begin, s.end - ts[k].begin));
-    if (rest.result == outcome::grounded && (whole.result != outcome::grounded || rest.best.key == whole.best.key))
+    if (rest.result == outcome::grounded && (whole->result != outcome::grounded || rest.best.key == whole->best.key))
       cut = k;
   }
   if (cut == 0) return;
@@ -694,14 +725,13 @@ void trim_unknown_tail(std::string_view command, const std::vector<rer::token>& 
                        rer::span& s, const grounder& g) {
   const auto ts = tokens_in(toks, s.begin, s.end);
   if (ts.size() < 2) return;
-  const auto whole = g.ground(s.text);
   const auto& last = ts.back();
   const std::string w(command.substr(last.begin, last.end - last.begin));
   const std::string lw = lower_copy(w);
   const bool linking = in(k_joint_words, lw) || lw == "and" || lw == "or";
-  if (!linking && (whole.best.score > 1.0 || std::isupper(static_cast<unsigned char>(w[0])) ||
-                   !unknown_to_map(g, lw)))
-    return;
+  if (!linking && (std::isupper(static_cast<unsigned char>(w[0])) || !unknown_to_map(g, lw))) return;
+  const auto whole = g.ground(s.text);
+  if (!linking && whole.best.score > 1.0) return;  // an exact name
   const auto end = ts[ts.size() - 2].end;
   const auto rest = g.ground(command.substr(s.begin, end - s.begin));
   if (rest.result != outcome::grounded || (whole.result == outcome::grounded && rest.best.key != whole.best.key))
@@ -733,8 +763,7 @@ std::size_t street_end(std::string_view command, const std::vector<rer::token>& 
 /// locality: its place type): the expression takes them. Returns the new end.
 std::size_t described_end(std::string_view command, const std::vector<rer::token>& toks,
                           const rer::span& s, std::size_t limit, const grounder& g) {
-  const auto here = g.ground(s.text);
-  if (here.result != outcome::grounded) return s.end;
+  std::optional<grounding> here;  // grounded only when a word may come in
   std::size_t t = 0;
   while (t < toks.size() && toks[t].begin < s.end) ++t;
   std::size_t end = s.end;
@@ -742,10 +771,14 @@ std::size_t described_end(std::string_view command, const std::vector<rer::token
     const auto gap = command.substr(end, toks[t].begin - end);
     if (gap.find_first_not_of(' ') != std::string_view::npos) break;  // punctuation between
     const std::string w = lower_copy(command.substr(toks[t].begin, toks[t].end - toks[t].begin));
-    if (in(k_stop, w) || in(k_task_words, w) || in(k_joint_words, w) || !g.names_type(w, here.best.landmark))
-      break;
+    if (in(k_stop, w) || in(k_task_words, w) || in(k_joint_words, w) || !g.knows(w)) break;
+    if (!here) {
+      here = g.ground(s.text);
+      if (here->result != outcome::grounded) return s.end;
+    }
+    if (!g.names_type(w, here->best.landmark)) break;
     const auto wider = g.ground(command.substr(s.begin, toks[t].end - s.begin));
-    if (wider.result != outcome::grounded || wider.best.key != here.best.key) break;
+    if (wider.result != outcome::grounded || wider.best.key != here->best.key) break;
     end = toks[t].end;
   }
   return end;
@@ -756,14 +789,20 @@ std::size_t described_end(std::string_view command, const std::vector<rer::token
 /// to different landmarks, better than the whole. Landmark names with "and" stay whole.
 std::vector<rer::span> split_joined(std::string_view command, const std::vector<rer::token>& toks,
                                     const rer::span& s, const grounder& g) {
+  const auto ts = tokens_in(toks, s.begin, s.end);
+  auto links_at = [&](std::size_t k) {
+    const std::string w = lower_copy(command.substr(ts[k].begin, ts[k].end - ts[k].begin));
+    return w == "and" || w == "or" || w == "to" || w == "then";
+  };
+  bool any = false;
+  for (std::size_t k = 1; k + 1 < ts.size(); ++k) any = any || links_at(k);
+  if (!any) return {s};
   const auto whole = g.ground(s.text);
   if (whole.best.score > 1.0) return {s};
-  const auto ts = tokens_in(toks, s.begin, s.end);
   double best = whole.result == outcome::grounded ? whole.best.score : 0;
   std::size_t at = 0;
   for (std::size_t k = 1; k + 1 < ts.size(); ++k) {
-    const std::string w = lower_copy(command.substr(ts[k].begin, ts[k].end - ts[k].begin));
-    if (w != "and" && w != "or" && w != "to" && w != "then") continue;
+    if (!links_at(k)) continue;
     const auto a = g.ground(command.substr(s.begin, ts[k - 1].end - s.begin));
     const auto b = g.ground(command.substr(ts[k + 1].begin, s.end - ts[k + 1].begin));
     if (a.result != outcome::grounded || b.result != outcome::grounded || a.best.key == b.best.key) continue;
@@ -1019,6 +1058,7 @@ void cross_check(std::string_view command, std::vector<rer::span>& spans, const 
         const std::string after = lower_copy(command.substr(toks[t + 2].begin, toks[t + 2].end - toks[t + 2].begin));
         if (!in(k_stop, after) && g.knows(after)) continue;
       }
+      if (!g.knows(w)) continue;
       const std::string text(command.substr(toks[t].begin, word.end - toks[t].begin));
       const auto gr = g.ground(text);
       if (gr.result != outcome::grounded || !g.names_type(w, gr.best.landmark)) continue;

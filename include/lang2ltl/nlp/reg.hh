@@ -80,8 +80,8 @@ class grounder {
   /// True when `word` names a type of `landmark` (its amenity, shop, place, ... value, or a
   /// synonym), not only a word of its name or attributes.
   bool names_type(std::string_view word, std::uint32_t landmark) const;
-  /// True when the map has the word itself, a base form, a frequent synonym or a derivation of
-  /// it (vector relatedness and spelling likeness do not count).
+  /// True when the map has the word itself, a base form, a synonym through a frequent sense or
+  /// a derivation of it (vector relatedness and spelling likeness do not count).
   bool knows(std::string_view word) const;
 
   /// The names of landmark i (key and alternative names from brand, short_name, ...).
