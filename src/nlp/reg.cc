@@ -321,7 +321,9 @@ struct grounder::index {
           w == "on" || w == "at" || w == "near" || w == "by")
         negated = false;
       if (w == "a" && k + 1 < ws.size()) continue;  // article, not a designator ("desk A")
-      if (in(k_stop, w)) continue;
+      // "it" after an article is a word of the place ("the it office", office=it), not a pronoun
+      const bool named_it = w == "it" && (before == "the" || before == "a" || before == "an");
+      if (in(k_stop, w) && !named_it) continue;
       out.push_back(make_info(w));
       out.back().negated = negated;
       const word_info& x = out.back();
@@ -387,8 +389,10 @@ grounder::grounder(const maps::semantic_map& map, resources res, grounder_option
       e.name_tokens.push_back(std::move(seq));
     }
     auto add_words = [&](std::string_view text, std::uint8_t field) {
-      for (const auto& w : words_of(text)) {
-        if (in(k_stop, w)) continue;
+      const auto ws = words_of(text);
+      for (const auto& w : ws) {
+        // a value that is a stop word on its own ("office": "it") still describes the place
+        if (in(k_stop, w) && !(w == "it" && ws.size() == 1 && field != 0)) continue;
         auto id = ix.intern(w);
         bool dup = false;
         for (auto& x : e.words)

@@ -241,6 +241,16 @@ TEST(Reg, CrossCheckFitsSpanEdgesToTheMap) {
   EXPECT_EQ(check("go to the tall clock tower", {"the tall clock tower"}), (texts{"the tall clock tower"}));
 }
 
+// "it" is a pronoun, except as a value of its own (office=it) and after an article.
+TEST(Reg, AnItOfficeIsNotAPronoun) {
+  maps::semantic_map m("city");
+  m.add_landmark("Linode", {{"office", "it"}, {"shop", "*"}});
+  m.add_landmark("The UPS Store", {{"amenity", "post_office"}, {"brand", "The UPS Store"}});
+  grounder g(m, have_resources() ? shared_resources() : resources{});
+  EXPECT_EQ(best(g, "the it office"), "Linode");
+  EXPECT_EQ(best(g, "the post office"), "The UPS Store");
+}
+
 /// Held-out city commands (lifted evaluation rows over the held-out databases) with the map.
 struct held_out_set {
   std::vector<rer::database> dbs;
