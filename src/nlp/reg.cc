@@ -678,8 +678,8 @@ std::vector<rer::token> tokens_in(const std::vector<rer::token>& toks, std::size
 
 bool is_article(std::string_view w) { return w == "the" || w == "a" || w == "an"; }
 
-/// True when no word of the map matches `word` at all (grounder::support 0) and it is not a
-/// word that only links or counts.
+/// True when the map does not know `word` (grounder::knows) and it is neither a stop word nor
+/// an article.
 bool unknown_to_map(const grounder& g, const std::string& word) {
   return !in(k_stop, word) && !is_article(word) && !g.knows(word);
 }
@@ -702,7 +702,7 @@ void trim_unknown_lead(std::string_view command, const std::vector<rer::token>& 
   bool unknown_seen = false;  // a word of the prefix that is neither a stop word nor the map's
   for (std::size_t k = 1; k < ts.size(); ++k) {
     const std::string w = lower_copy(command.substr(ts[k - 1].begin, ts[k - 1].end - ts[k - 1].begin));
-    const bool stop = in(k_stop, w) || is_article(w);  // k_stop lacks "a" (a placeholder letter)
+    const bool stop = in(k_stop, w) || is_article(w);  // k_stop has no "a"
     if (!stop && !unknown_to_map(g, w)) break;  // a word of the map: keep it
     if (!stop) unknown_seen = true;
     const bool first_of_command = k == 1 && !stop && s.begin == toks.front().begin;
@@ -1048,8 +1048,11 @@ void cross_check(std::string_view command, std::vector<rer::span>& spans, const 
     for (std::size_t t = 0; t + 1 < toks.size(); ++t) {
       const std::string art = lower_copy(command.substr(toks[t].begin, toks[t].end - toks[t].begin));
       if (!is_article(art)) continue;
-      const auto& word = toks[t + 1];
+      rer::token word = toks[t + 1];
+      while (word.end > word.begin && !is_word_char(static_cast<unsigned char>(command[word.end - 1])))
+        --word.end;  // "the locality."
       const std::string w = lower_copy(command.substr(word.begin, word.end - word.begin));
+      if (w.empty()) continue;
       if (!std::all_of(w.begin(), w.end(), [](char c) { return std::isalpha(static_cast<unsigned char>(c)); }) ||
           in(k_stop, w) || in(k_task_words, w) || in(k_joint_words, w))
         continue;
@@ -1057,7 +1060,7 @@ void cross_check(std::string_view command, std::vector<rer::span>& spans, const 
         return x.begin < word.end && toks[t].begin < x.end;
       });
       if (covered) continue;
-      if (t + 2 < toks.size() && word.end == toks[t + 2].begin - 1) {
+      if (t + 2 < toks.size() && word.end == toks[t + 1].end && word.end == toks[t + 2].begin - 1) {
         // the phrase goes on with a word of the map ("the parking lot"): not this rule's case
         const std::string after = lower_copy(command.substr(toks[t + 2].begin, toks[t + 2].end - toks[t + 2].begin));
         if (!in(k_stop, after) && g.knows(after)) continue;

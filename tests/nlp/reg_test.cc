@@ -236,6 +236,7 @@ TEST(Reg, CrossCheckFitsSpanEdgesToTheMap) {
   // a landmark's type after an article, untagged: added; not when the phrase goes on with a
   // word of the map ("the parking lot" is the tagger's to find)
   EXPECT_EQ(check("go to the locality, then Harbor Lot", {"Harbor Lot"}), (texts{"the locality", "Harbor Lot"}));
+  EXPECT_EQ(check("go to Harbor Lot and then the locality.", {"Harbor Lot"}), (texts{"Harbor Lot", "the locality"}));
   EXPECT_EQ(check("go to the parking lot", {}), (texts{}));
   // a modifier the map lacks, inside the command, stays
   EXPECT_EQ(check("go to the tall clock tower", {"the tall clock tower"}), (texts{"the tall clock tower"}));
