@@ -734,6 +734,10 @@ void trim_unknown_tail(std::string_view command, const std::vector<rer::token>& 
   const std::string lw = lower_copy(w);
   const bool linking = in(k_joint_words, lw) || lw == "and" || lw == "or";
   if (!linking && (std::isupper(static_cast<unsigned char>(w[0])) || !unknown_to_map(g, lw))) return;
+  // the object of a description ("the printer by the window"): the description stays whole
+  const auto& before = ts[ts.size() - 2];
+  const std::string bw = lower_copy(command.substr(before.begin, before.end - before.begin));
+  if (!linking && (in(k_stop, bw) || is_article(bw))) return;
   const auto whole = g.ground(s.text);
   if (!linking && whole.best.score > 1.0) return;  // an exact name
   const auto end = ts[ts.size() - 2].end;

@@ -238,6 +238,8 @@ TEST(Reg, CrossCheckFitsSpanEdgesToTheMap) {
   EXPECT_EQ(check("go to the locality, then Harbor Lot", {"Harbor Lot"}), (texts{"the locality", "Harbor Lot"}));
   EXPECT_EQ(check("go to Harbor Lot and then the locality.", {"Harbor Lot"}), (texts{"Harbor Lot", "the locality"}));
   EXPECT_EQ(check("go to the parking lot", {}), (texts{}));
+  // a description the map lacks stays whole, not cut to "... by the"
+  EXPECT_EQ(check("go to Harbor Lot by the window", {"Harbor Lot by the window"}), (texts{"Harbor Lot by the window"}));
   // a modifier the map lacks, inside the command, stays
   EXPECT_EQ(check("go to the tall clock tower", {"the tall clock tower"}), (texts{"the tall clock tower"}));
 }
