@@ -621,10 +621,6 @@ double grounder::support(std::string_view expression) const {
   return got / static_cast<double>(words.size());
 }
 
-double grounder::anchor(std::string_view expression, std::uint32_t landmark) const {
-  return index_->anchor(expression, landmark);
-}
-
 bool grounder::names_type(std::string_view word, std::uint32_t landmark) const {
   const index& ix = *index_;
   for (const auto& w : ix.content(word))

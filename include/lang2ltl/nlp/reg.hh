@@ -74,9 +74,6 @@ class grounder {
   /// Share (0..1, weighted) of the expression's content words that match some word of the map.
   double support(std::string_view expression) const;
 
-  /// How well one word of `expression` names `landmark` (its name, type or an attribute) by
-  /// more than vector relatedness, 0..1: the anchor test of `ground`.
-  double anchor(std::string_view expression, std::uint32_t landmark) const;
   /// True when `word` names a type of `landmark` (its amenity, shop, place, ... value, or a
   /// synonym), not only a word of its name or attributes.
   bool names_type(std::string_view word, std::uint32_t landmark) const;
