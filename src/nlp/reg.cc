@@ -672,6 +672,11 @@ std::vector<rer::token> tokens_in(const std::vector<rer::token>& toks, std::size
   return out;
 }
 
+/// A token's text, lower-cased.
+std::string lower_token(std::string_view command, const rer::token& t) {
+  return lower_copy(command.substr(t.begin, t.end - t.begin));
+}
+
 bool is_article(std::string_view w) { return w == "the" || w == "a" || w == "an"; }
 
 /// True when the map does not know `word` (grounder::knows) and it is neither a stop word nor
@@ -697,14 +702,14 @@ void trim_unknown_lead(std::string_view command, const std::vector<rer::token>& 
   std::size_t cut = 0;
   bool unknown_seen = false;  // a word of the prefix that is neither a stop word nor the map's
   for (std::size_t k = 1; k < ts.size(); ++k) {
-    const std::string w = lower_copy(command.substr(ts[k - 1].begin, ts[k - 1].end - ts[k - 1].begin));
+    const std::string w = lower_token(command, ts[k - 1]);
     const bool stop = in(k_stop, w) || is_article(w);  // k_stop has no "a"
     if (!stop && !unknown_to_map(g, w)) break;  // a word of the map: keep it
     if (!stop) unknown_seen = true;
     const bool first_of_command = k == 1 && !stop && s.begin == toks.front().begin;
     const bool links = w == "to" || w == "of" || w == "for" || w == "from";
     if (!(links && unknown_seen) && !first_of_command) continue;
-    const std::string next = lower_copy(command.substr(ts[k].begin, ts[k].end - ts[k].begin));
+    const std::string next = lower_token(command, ts[k]);
     if (in(k_stop, next) && !is_article(next)) continue;
     if (!whole) {
       whole = g.ground(s.text);
@@ -732,7 +737,7 @@ void trim_unknown_tail(std::string_view command, const std::vector<rer::token>& 
   if (!linking && (std::isupper(static_cast<unsigned char>(w[0])) || !unknown_to_map(g, lw))) return;
   // the object of a description ("the printer by the window"): the description stays whole
   const auto& before = ts[ts.size() - 2];
-  const std::string bw = lower_copy(command.substr(before.begin, before.end - before.begin));
+  const std::string bw = lower_token(command, before);
   if (!linking && (in(k_stop, bw) || is_article(bw))) return;
   const auto whole = g.ground(s.text);
   if (!linking && whole.best.score > 1.0) return;  // an exact name
@@ -752,7 +757,7 @@ std::size_t street_end(std::string_view command, const std::vector<rer::token>& 
   std::size_t t = 0;
   while (t < toks.size() && toks[t].begin < s.end) ++t;
   if (t + 1 >= toks.size()) return s.end;
-  const std::string link = lower_copy(command.substr(toks[t].begin, toks[t].end - toks[t].begin));
+  const std::string link = lower_token(command, toks[t]);
   if (link != "on" && link != "at" && link != "along") return s.end;
   for (std::size_t n = std::min<std::size_t>(6, toks.size() - t - 1); n >= 1; --n) {
     const auto from = toks[t + 1].begin;
@@ -774,7 +779,7 @@ std::size_t described_end(std::string_view command, const std::vector<rer::token
   for (std::size_t n = 0; n < 2 && t < toks.size() && toks[t].end <= limit; ++n, ++t) {
     const auto gap = command.substr(end, toks[t].begin - end);
     if (gap.find_first_not_of(' ') != std::string_view::npos) break;  // punctuation between
-    const std::string w = lower_copy(command.substr(toks[t].begin, toks[t].end - toks[t].begin));
+    const std::string w = lower_token(command, toks[t]);
     if (in(k_stop, w) || in(k_task_words, w) || in(k_joint_words, w) || !g.knows(w)) break;
     if (!here) {
       here = g.ground(s.text);
@@ -795,7 +800,7 @@ std::vector<rer::span> split_joined(std::string_view command, const std::vector<
                                     const rer::span& s, const grounder& g) {
   const auto ts = tokens_in(toks, s.begin, s.end);
   auto links_at = [&](std::size_t k) {
-    const std::string w = lower_copy(command.substr(ts[k].begin, ts[k].end - ts[k].begin));
+    const std::string w = lower_token(command, ts[k]);
     return w == "and" || w == "or" || w == "to" || w == "then";
   };
   bool any = false;
@@ -946,7 +951,7 @@ void cross_check(std::string_view command, std::vector<rer::span>& spans, const 
       while (t < toks.size() && toks[t].begin < s.end) ++t;
       std::size_t joints = 0, words = 0, end = s.end;
       for (; t < toks.size() && toks[t].end <= limit; ++t) {
-        const std::string w = lower_copy(command.substr(toks[t].begin, toks[t].end - toks[t].begin));
+        const std::string w = lower_token(command, toks[t]);
         if (words == 0 && in(k_joint_words, w)) {
           ++joints;
           continue;
@@ -1046,12 +1051,12 @@ void cross_check(std::string_view command, std::vector<rer::span>& spans, const 
     const auto toks = rer::tokenize(command);
     std::vector<span> added;
     for (std::size_t t = 0; t + 1 < toks.size(); ++t) {
-      const std::string art = lower_copy(command.substr(toks[t].begin, toks[t].end - toks[t].begin));
+      const std::string art = lower_token(command, toks[t]);
       if (!is_article(art)) continue;
       rer::token word = toks[t + 1];
       while (word.end > word.begin && !is_word_char(static_cast<unsigned char>(command[word.end - 1])))
         --word.end;  // "the locality."
-      const std::string w = lower_copy(command.substr(word.begin, word.end - word.begin));
+      const std::string w = lower_token(command, word);
       if (w.empty()) continue;
       if (!std::all_of(w.begin(), w.end(), [](char c) { return std::isalpha(static_cast<unsigned char>(c)); }) ||
           in(k_stop, w) || in(k_task_words, w) || in(k_joint_words, w))
@@ -1062,7 +1067,7 @@ void cross_check(std::string_view command, std::vector<rer::span>& spans, const 
       if (covered) continue;
       if (t + 2 < toks.size() && word.end == toks[t + 1].end && word.end == toks[t + 2].begin - 1) {
         // the phrase goes on with a word of the map ("the parking lot"): not this rule's case
-        const std::string after = lower_copy(command.substr(toks[t + 2].begin, toks[t + 2].end - toks[t + 2].begin));
+        const std::string after = lower_token(command, toks[t + 2]);
         if (!in(k_stop, after) && g.knows(after)) continue;
       }
       if (!g.knows(w)) continue;
