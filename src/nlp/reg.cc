@@ -1044,11 +1044,8 @@ void cross_check(std::string_view command, std::vector<rer::span>& spans, const 
       }
       spans.push_back(std::move(s));
     }
-  }
-  if (options.use_names) {
     // "the locality": an article and a word naming the type of one landmark, which the tagger
     // did not take for a place (a type has no capital letters to go by).
-    const auto toks = rer::tokenize(command);
     std::vector<span> added;
     for (std::size_t t = 0; t + 1 < toks.size(); ++t) {
       const std::string art = lower_token(command, toks[t]);
