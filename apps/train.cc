@@ -15,14 +15,15 @@ namespace lang2ltl::apps {
 namespace {
 
 struct train_args {
-  std::string split, out, work, data, fixture_dir, style = "macro";
+  std::string split, out, work, data, fixture_dir, style = "macro", factored = "none";
   bool resume = false, no_progress = false, clause_lists = false, period_lists = false,
-       reversed_lists = false;
+       reversed_lists = false, operator_factors = false, open_untargeted = false;
   int threads = 1, epochs = 8, batch = 64, compositions = 1000, repeat = 2;
   int synthetic = 10000, min_type = 120, validation = 0;
   float short_parts = 0, shared_places = 0, either = 0,
         reused_places = static_cast<float>(data::synth_options{}.reused_places);
   std::string vectors;
+  std::vector<std::string> validation_types;
   unsigned long seed = 1;
 };
 
@@ -90,10 +91,21 @@ command add_train(CLI::App& root) {
                      "repeat human rows of rare pattern types up to this many examples per epoch");
   lifted->add_option("--validation", args->validation,
                      "distinct human training sentences held out and scored after every epoch");
+  lifted->add_option("--validation-types", args->validation_types,
+                     "pattern types held out as the validation set (an inner type holdout)")
+      ->delimiter(',');
   lifted->add_option("--vectors", args->vectors,
                      "pretrained vectors for the unknown-word map (default .cache/lexicon/vectors.bin if present)");
   lifted->add_option("--target", args->style, "program style: macro or raw")
       ->check(CLI::IsMember({"macro", "raw"}));
+  lifted->add_option("--factored-output", args->factored,
+                     "macro embeddings and output rows made of their formulas' factors: none, "
+                     "average or sum (the type-holdout models: sum)")
+      ->check(CLI::IsMember({"none", "average", "sum"}));
+  lifted->add_flag("--operator-factors", args->operator_factors,
+                   "a factored macro's operators share the raw operator tokens' factors");
+  lifted->add_flag("--open-untargeted", args->open_untargeted,
+                   "leave the program tokens no training target uses out of the loss");
   lifted->add_flag("--resume", args->resume, "continue from the checkpoint in --work");
   lifted->add_flag("--no-progress", args->no_progress, "no progress bar");
   auto rer = std::make_shared<command>(add_train_rer(*c.app));
@@ -131,8 +143,15 @@ command add_train(CLI::App& root) {
     o.synthetic = args->synthetic;
     o.min_type_examples = args->min_type;
     o.validation = args->validation;
+    o.validation_types = args->validation_types;
     o.vectors = args->vectors.empty() ? project_home() + "/.cache/lexicon/vectors.bin" : args->vectors;
     o.style = args->style == "raw" ? nlp::target_style::raw : nlp::target_style::macro;
+    using factoring = training::train_options::factoring;
+    o.factored_output = args->factored == "average" ? factoring::average
+                        : args->factored == "sum"   ? factoring::sum
+                                                    : factoring::none;
+    o.operator_factors = args->operator_factors;
+    o.open_untargeted = args->open_untargeted;
     o.progress = !args->no_progress;
     return training::train_lifted(o, std::cerr);
 #else

@@ -2,7 +2,7 @@
 # and are built always, so tests/training checks the corpus (its leak control included) in every
 # build. The trainer is the only place that includes libtorch: built with -DL2L_TRAINING=ON;
 # needs libtorch-dev (and libopenblas0-openmp as the BLAS for speed).
-add_library(l2l_training STATIC lifted_corpus.cc oov_map.cc)
+add_library(l2l_training STATIC lifted_corpus.cc macro_factors.cc oov_map.cc)
 target_include_directories(l2l_training PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")
 target_link_libraries(l2l_training PUBLIC l2l_nlp l2l_data l2l_model l2l_automata)
 if(L2L_TRAINING)

@@ -12,6 +12,7 @@
 #include "lang2ltl/core/error.hh"
 #include "lang2ltl/data/synthetic.hh"
 #include "lang2ltl/ltl/parse.hh"
+#include "lang2ltl/ltl/patterns.hh"
 #include "lang2ltl/ltl/recognize.hh"
 #include "lang2ltl/ltl/simplify.hh"
 
@@ -382,6 +383,21 @@ corpus build_corpus(const std::string& data_dir, const corpus_options& o) {
     if (!tsv.ok()) throw error(error::kind::input, "split " + o.split + ": " + tsv.message());
     c.held = data::held_out_by(rows, tsv.value);
     rows = data::training_rows(rows, tsv.value);
+  }
+  if (!o.validation_types.empty()) {
+    for (const auto& t : o.validation_types)
+      if (!ltl::pattern_from_name(t) || !ltl::in_paper_dataset(*ltl::pattern_from_name(t)))
+        throw error(error::kind::input, "validation type '" + t + "' is none of the dataset's 15 patterns");
+    std::vector<data::lifted_example> kept;
+    for (auto& r : rows) {
+      if (std::find(o.validation_types.begin(), o.validation_types.end(), r.pattern_type) !=
+          o.validation_types.end())
+        c.validation.push_back(std::move(r));
+      else
+        kept.push_back(std::move(r));
+    }
+    rows = std::move(kept);
+    for (const auto& t : o.validation_types) c.held.pattern_types.insert(t);
   }
   // The permutation expansion of the paper is a no-op here: slots are numbered by first
   // mention, so every permutation of a row gives the same (source, program) pair.

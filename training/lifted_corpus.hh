@@ -65,6 +65,10 @@ struct corpus_options {
   /// trained on, nor used for synthetic variants or compositions. The choice depends only on the
   /// split and this number, so runs with different seeds share it.
   int validation = 0;
+  /// Pattern types whose every training row moves to `corpus::validation` and which are then
+  /// held out like a type-holdout split's (synthetic data and compositions included): an inner
+  /// type holdout, to choose a type-holdout configuration without the split's test rows.
+  std::vector<std::string> validation_types;
   std::uint64_t seed = 1;
 };
 

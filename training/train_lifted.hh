@@ -51,6 +51,8 @@ struct train_options {
   /// Distinct human training sentences held out as a validation set (scored after every epoch,
   /// equivalence verdicts; never trained on). 0: none.
   int validation = 0;
+  /// Pattern types held out as the validation set (corpus_options::validation_types).
+  std::vector<std::string> validation_types;
   float label_smoothing = 0.0f;
   /// Pretrained vectors (nlp::embeddings, .cache/lexicon/vectors.bin) for the baked-in map of
   /// unknown words to their nearest known word (training/oov_map.hh); empty or absent: no map.
@@ -58,6 +60,16 @@ struct train_options {
   int oov_words = 30000;         ///< the vectors' most frequent words the map considers
   float oov_min_cosine = 0.6f;   ///< least cosine of a map entry
   nlp::target_style style = nlp::target_style::macro;
+  /// Macro embeddings, output rows and biases made of their formulas' factors
+  /// (macro_factors.hh), so that a macro no training target uses (a held-out type's) is scored
+  /// from what it shares with the others: none, the factors' average, or their sum.
+  enum class factoring : std::uint8_t { none, average, sum };
+  factoring factored_output = factoring::none;
+  /// A macro's operator factors ("has:G") are the raw operator tokens' own (`G`).
+  bool operator_factors = false;
+  /// Leave the program tokens that no training target uses out of the training loss (else
+  /// every step teaches that a held-out type's macro never comes).
+  bool open_untargeted = false;
   bool progress = true;          ///< the progress bar on `log`
 };
 

@@ -283,6 +283,19 @@ int main(int argc, char** argv) {
         if (k == "clause_lists") { o.clause_lists = std::stoi(a.substr(eq + 1)) != 0; continue; }
         if (k == "period_lists") { o.period_lists = std::stoi(a.substr(eq + 1)) != 0; continue; }
         if (k == "reversed_lists") { o.reversed_lists = std::stoi(a.substr(eq + 1)) != 0; continue; }
+        if (k == "factored") {
+          const auto v = a.substr(eq + 1);
+          using f = training::train_options::factoring;
+          o.factored_output = v == "average" ? f::average : v == "sum" ? f::sum : f::none;
+          continue;
+        }
+        if (k == "validation_types") {
+          std::istringstream types(a.substr(eq + 1));
+          for (std::string t; std::getline(types, t, ',');) o.validation_types.push_back(t);
+          continue;
+        }
+        if (k == "operator_factors") { o.operator_factors = std::stoi(a.substr(eq + 1)) != 0; continue; }
+        if (k == "open_untargeted") { o.open_untargeted = std::stoi(a.substr(eq + 1)) != 0; continue; }
         if (k == "label_smoothing") { o.label_smoothing = std::stof(a.substr(eq + 1)); continue; }
         if (k == "dropout") { o.dropout = std::stof(a.substr(eq + 1)); continue; }
         if (k == "word_dropout") { o.word_dropout = std::stof(a.substr(eq + 1)); continue; }

@@ -21,6 +21,7 @@
 #include "lang2ltl/model/weights.hh"
 #include "lang2ltl/nlp/lifted_translator.hh"
 #include "lifted_corpus.hh"
+#include "macro_factors.hh"
 #include "oov_map.hh"
 #include "train_lifted.hh"
 
@@ -33,7 +34,23 @@ namespace fs = std::filesystem;
 struct net_config {
   int vocab_in, vocab_out, emb, enc_hidden, enc_layers, dec_hidden, dec_layers;
   float dropout;
+  /// (vocab_out, K): row t averages or sums token t's factors (macro_factors.hh); undefined:
+  /// every output token has its own embedding and output row.
+  torch::Tensor factors = {};
+  bool factors_summed = false;  ///< sums of factors (else averages)
 };
+
+// The factor matrix of macro_factors(): row t holds 1/k (average) or 1 at each of token t's k
+// factors.
+torch::Tensor factor_matrix(bool average, bool operators_as_tokens) {
+  const auto pf = macro_factors(operators_as_tokens);
+  auto m = torch::zeros({static_cast<std::int64_t>(pf.of_token.size()),
+                         static_cast<std::int64_t>(pf.names.size())});
+  for (std::size_t t = 0; t < pf.of_token.size(); ++t)
+    for (int f : pf.of_token[t])
+      m[static_cast<std::int64_t>(t)][f] = average ? 1.0 / static_cast<double>(pf.of_token[t].size()) : 1.0;
+  return m;
+}
 
 // Tensor names and shapes: the table of docs/formats/weights.md.
 struct lifted_net_impl : torch::nn::Module {
@@ -42,11 +59,38 @@ struct lifted_net_impl : torch::nn::Module {
   torch::nn::GRU enc{nullptr}, dec{nullptr};
   torch::nn::Linear bridge{nullptr}, attn{nullptr}, combine{nullptr}, out{nullptr};
   torch::nn::Dropout drop{nullptr};
+  // factored output (c.factors defined): per-factor embeddings, output rows and biases; the
+  // tokens' own are the factor matrix times these (exported that way, so inference is unchanged)
+  torch::Tensor factors, factor_emb, factor_out_w, factor_out_b;
+
+  bool factored() const { return factors.defined(); }
+  torch::Tensor dec_embedding() const { return factored() ? factors.mm(factor_emb) : dec_emb->weight; }
+  torch::Tensor out_weight() const { return factored() ? factors.mm(factor_out_w) : out->weight; }
+  torch::Tensor out_bias() const { return factored() ? factors.mv(factor_out_b) : out->bias; }
 
   explicit lifted_net_impl(const net_config& cfg) : c(cfg) {
     using namespace torch::nn;
     enc_emb = register_module("enc_embedding", Embedding(EmbeddingOptions(c.vocab_in, c.emb)));
-    dec_emb = register_module("dec_embedding", Embedding(EmbeddingOptions(c.vocab_out, c.emb)));
+    if (c.factors.defined()) {
+      const auto k = c.factors.size(1);
+      const double bound = 1.0 / std::sqrt(static_cast<double>(c.dec_hidden));
+      factors = register_buffer("factors", c.factors.clone());
+      // Sums start at zero, so that a factor no target trains adds nothing to a token's score
+      // or embedding; averages start as the plain layers do (from zero they learn too slowly:
+      // each factor gets 1/k of its token's gradient).
+      if (c.factors_summed) {
+        factor_emb = register_parameter("factor_embedding", torch::zeros({k, c.emb}));
+        factor_out_w = register_parameter("factor_out_weight", torch::zeros({k, c.dec_hidden}));
+        factor_out_b = register_parameter("factor_out_bias", torch::zeros({k}));
+      } else {
+        factor_emb = register_parameter("factor_embedding", torch::randn({k, c.emb}));
+        factor_out_w = register_parameter("factor_out_weight",
+                                          torch::empty({k, c.dec_hidden}).uniform_(-bound, bound));
+        factor_out_b = register_parameter("factor_out_bias", torch::empty({k}).uniform_(-bound, bound));
+      }
+    } else {
+      dec_emb = register_module("dec_embedding", Embedding(EmbeddingOptions(c.vocab_out, c.emb)));
+    }
     enc = register_module("enc_gru", GRU(GRUOptions(c.emb, c.enc_hidden)
                                              .num_layers(c.enc_layers)
                                              .bidirectional(true)
@@ -59,7 +103,7 @@ struct lifted_net_impl : torch::nn::Module {
     bridge = register_module("bridge", Linear(2 * c.enc_hidden, c.dec_hidden));
     attn = register_module("attn", Linear(LinearOptions(c.dec_hidden, 2 * c.enc_hidden).bias(false)));
     combine = register_module("combine", Linear(c.dec_hidden + 2 * c.enc_hidden, c.dec_hidden));
-    out = register_module("out", Linear(c.dec_hidden, c.vocab_out));
+    if (!c.factors.defined()) out = register_module("out", Linear(c.dec_hidden, c.vocab_out));
     drop = register_module("drop", Dropout(c.dropout));
   }
 
@@ -75,7 +119,7 @@ struct lifted_net_impl : torch::nn::Module {
     auto mem = std::get<0>(rnn::pad_packed_sequence(out_packed, true, 0.0, Ts));
     auto last = torch::cat({hn[hn.size(0) - 2], hn[hn.size(0) - 1]}, 1);
     auto h0 = torch::tanh(bridge(last)).unsqueeze(0).repeat({c.dec_layers, 1, 1}).contiguous();
-    auto d = drop(dec_emb(tgt_in));
+    auto d = drop(factored() ? torch::embedding(dec_embedding(), tgt_in) : dec_emb(tgt_in));
     auto dout = std::get<0>(dec(d, h0));
     auto q = attn(dout);
     auto scores = torch::bmm(q, mem.transpose(1, 2));
@@ -83,7 +127,7 @@ struct lifted_net_impl : torch::nn::Module {
     auto alpha = torch::softmax(scores, -1);
     auto ctx = torch::bmm(alpha, mem);
     auto o = torch::tanh(combine(drop(torch::cat({dout, ctx}, -1))));
-    return out(drop(o));
+    return factored() ? torch::linear(drop(o), out_weight(), out_bias()) : out(drop(o));
   }
 };
 TORCH_MODULE_IMPL(lifted_net, lifted_net_impl);
@@ -112,12 +156,19 @@ model::weights export_weights(lifted_net& net, std::map<std::string, std::string
   meta["dec_layers"] = std::to_string(c.dec_layers);
   w.meta = std::move(meta);
   torch::NoGradGuard ng;
-  for (const auto& p : net->named_parameters()) {
-    auto t = p.value().detach().to(torch::kFloat32).contiguous();
+  auto put = [&](const std::string& name, const torch::Tensor& value) {
+    auto t = value.detach().to(torch::kFloat32).contiguous();
     model::tensor mt;
     for (auto d : t.sizes()) mt.shape.push_back(d);
     mt.data.assign(t.data_ptr<float>(), t.data_ptr<float>() + t.numel());
-    w.tensors.emplace(export_name(p.key()), std::move(mt));
+    w.tensors.emplace(name, std::move(mt));
+  };
+  for (const auto& p : net->named_parameters())
+    if (p.key().rfind("factor_", 0) != 0) put(export_name(p.key()), p.value());
+  if (net->factored()) {
+    put("dec.embedding", net->dec_embedding());
+    put("out.weight", net->out_weight());
+    put("out.bias", net->out_bias());
   }
   return w;
 }
@@ -199,6 +250,7 @@ int train_lifted(const train_options& o, std::ostream& log) {
   co.synthetic_reused_places = o.synthetic_reused_places;
   co.min_type_examples = o.min_type_examples;
   co.validation = o.validation;
+  co.validation_types = o.validation_types;
   auto corp = build_corpus(o.data_dir, co);
   if (o.reversed_lists)
     for (auto& e : corp.examples) e.program = nlp::mark_reversed_lists(e.program);
@@ -224,7 +276,26 @@ int train_lifted(const train_options& o, std::ostream& log) {
 
   net_config cfg{static_cast<int>(vocab.size()), static_cast<int>(nlp::program_tokens().size()),
                  o.emb, o.enc_hidden, o.enc_layers, o.dec_hidden, o.dec_layers, o.dropout};
+  if (o.factored_output != train_options::factoring::none) {
+    cfg.factors = factor_matrix(o.factored_output == train_options::factoring::average,
+                                o.operator_factors);
+    cfg.factors_summed = o.factored_output == train_options::factoring::sum;
+  }
   lifted_net net(cfg);
+  // With o.open_untargeted, the tokens no target uses (a held-out type's macro) leave the
+  // training softmax: the loss does not teach that they never come, and their factored scores
+  // are learned only through the factors they share.
+  torch::Tensor untargeted;
+  if (o.open_untargeted) {
+    std::vector<bool> used(nlp::program_tokens().size(), false);
+    for (const auto& e : ex)
+      for (auto t : e.tgt) used[static_cast<std::size_t>(t)] = true;
+    untargeted = torch::zeros({static_cast<std::int64_t>(used.size())});
+    int n = 0;
+    for (std::size_t t = 0; t < used.size(); ++t)
+      if (!used[t]) untargeted[static_cast<std::int64_t>(t)] = -1e4, ++n;
+    log << n << " program tokens no training target uses left out of the loss\n";
+  }
   torch::optim::Adam opt(net->parameters(), torch::optim::AdamOptions(o.lr));
 
   std::string oov_text;
@@ -241,6 +312,11 @@ int train_lifted(const train_options& o, std::ostream& log) {
   meta["seed"] = std::to_string(o.seed);
   meta["epochs"] = std::to_string(o.epochs);
   meta["target_style"] = o.style == nlp::target_style::macro ? "macro" : "raw";
+  if (o.factored_output != train_options::factoring::none) {
+    meta["factored_output"] = o.factored_output == train_options::factoring::average ? "average" : "sum";
+    if (o.operator_factors) meta["operator_factors"] = "1";
+  }
+  if (o.open_untargeted) meta["open_untargeted"] = "1";
   meta["examples_per_epoch"] = std::to_string(ex.size());
   meta["human_rows"] = std::to_string(corp.human_rows);
   meta["compositions"] = std::to_string(o.compositions);
@@ -355,6 +431,7 @@ int train_lifted(const train_options& o, std::ostream& log) {
       auto bt = make_batch(ex, std::span(order).subspan(b0, b1 - b0), o.word_dropout, first_word, rng);
       opt.zero_grad();
       auto logits = net->forward(bt.src, bt.src_len, bt.tgt_in);
+      if (untargeted.defined()) logits = logits + untargeted;
       auto loss = torch::nn::functional::cross_entropy(
           logits.reshape({-1, cfg.vocab_out}), bt.tgt_out.reshape({-1}),
           torch::nn::functional::CrossEntropyFuncOptions().ignore_index(0).label_smoothing(

@@ -282,7 +282,41 @@ TEST(LiftedCorpus, FormulaHoldoutsNeverTrainOnAHeldOutFormula) {
 
 TEST(LiftedCorpus, TypeHoldoutsNeverTrainOnAHeldOutFormula) {
   for (int fold = 0; fold < 5; ++fold)
-    expect_no_held_out_formula("ltl_type_3_42_fold" + std::to_string(fold), nlp::target_style::raw);
+    for (auto style : {nlp::target_style::macro, nlp::target_style::raw})
+      expect_no_held_out_formula("ltl_type_3_42_fold" + std::to_string(fold), style);
+}
+
+TEST(LiftedCorpus, ValidationTypesAreHeldOutLikeATypeHoldout) {
+  const std::string data_dir = std::string(L2L_SHARED_DIR) + "/data";
+  corpus_options o;
+  o.split = "ltl_type_3_42_fold0";  // holds out visit, the lower restricted avoidance, ...
+  o.compositions = scaled_count();
+  o.short_parts = 0.5;
+  o.synthetic = scaled_count();
+  o.validation_types = {"patrolling", "global_avoidance"};
+  const auto c = build_corpus(data_dir, o);
+  ASSERT_FALSE(c.validation.empty());
+  for (const auto& r : c.validation)
+    EXPECT_TRUE(r.pattern_type == "patrolling" || r.pattern_type == "global_avoidance") << r.utterance;
+  EXPECT_TRUE(c.held.pattern_types.contains("patrolling"));
+  EXPECT_TRUE(c.held.pattern_types.contains("visit"));
+  std::size_t synthetic = 0;
+  for (const auto& e : c.examples) {
+    synthetic += !e.human;
+    for (const auto& t : e.program)
+      ASSERT_TRUE(t != "patrolling" && t != "global_avoidance")
+          << (e.human ? "human" : "synthetic") << " example \"" << joined(e.source) << "\": " << joined(e.program);
+  }
+  EXPECT_GT(synthetic, 0u);
+
+  o.validation_types = {"visits"};
+  try {
+    build_corpus(data_dir, o);
+    FAIL() << "an unknown validation type was accepted";
+  } catch (const error& x) {
+    EXPECT_EQ(x.which(), error::kind::input);
+    EXPECT_NE(std::string(x.what()).find("visits"), std::string::npos);
+  }
 }
 
 }  // namespace

@@ -1,0 +1,28 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// \file
+/// Factors of the program vocabulary for a factored output layer (training/; no libtorch). Each
+/// pattern macro is described by the root, the operators and the parent-child operator pairs
+/// of its formula ("root:&", "has:G", "G>F", "F>ap"), every other program token by itself. A
+/// network whose macro scores and embeddings are averages over these factors can score a macro
+/// it never saw as a target from the factors it shares with those it saw (type holdout: "visit"
+/// shares "&>F" with the ordered visit and "F>ap" with patrolling). Derived from the pattern
+/// catalogue alone, never from data.
+
+#include <string>
+#include <vector>
+
+namespace lang2ltl::training {
+
+/// One entry per program token (nlp::program_tokens() order): the factor ids it averages.
+struct program_factors {
+  std::vector<std::string> names;             ///< factor id -> name
+  std::vector<std::vector<int>> of_token;     ///< token id -> its factor ids (non-empty)
+};
+
+/// The factors. A macro's are read off its instance over three places (list patterns), two
+/// (pair patterns) or one place visited twice (counted patterns); every other token is its own
+/// single factor.
+program_factors macro_factors(bool operators_as_tokens = false);
+
+}  // namespace lang2ltl::training
