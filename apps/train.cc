@@ -100,7 +100,7 @@ command add_train(CLI::App& root) {
       ->check(CLI::IsMember({"macro", "raw"}));
   lifted->add_option("--factored-output", args->factored,
                      "macro embeddings and output rows made of their formulas' factors: none, "
-                     "average or sum (the type-holdout models: sum)")
+                     "average or sum (the type-holdout models: average, with --open-untargeted)")
       ->check(CLI::IsMember({"none", "average", "sum"}));
   lifted->add_flag("--operator-factors", args->operator_factors,
                    "a factored macro's operators share the raw operator tokens' factors");

@@ -4,17 +4,17 @@
 /// Factors of the program vocabulary for a factored output layer (training/; no libtorch). Each
 /// pattern macro is described by the root, the operators and the parent-child operator pairs
 /// of its formula ("root:&", "has:G", "G>F", "F>ap"), every other program token by itself. A
-/// network whose macro scores and embeddings are averages over these factors can score a macro
-/// it never saw as a target from the factors it shares with those it saw (type holdout: "visit"
-/// shares "&>F" with the ordered visit and "F>ap" with patrolling). Derived from the pattern
-/// catalogue alone, never from data.
+/// network whose macro scores and embeddings are averages (or sums) of these factors can score
+/// a macro it never saw as a target from the factors it shares with those it saw (type
+/// holdout: "visit" shares "&>F" with the ordered visit and "F>ap" with patrolling). Derived
+/// from the pattern catalogue alone, never from data.
 
 #include <string>
 #include <vector>
 
 namespace lang2ltl::training {
 
-/// One entry per program token (nlp::program_tokens() order): the factor ids it averages.
+/// One entry per program token (nlp::program_tokens() order): the factor ids it is made of.
 struct program_factors {
   std::vector<std::string> names;             ///< factor id -> name
   std::vector<std::vector<int>> of_token;     ///< token id -> its factor ids (non-empty)
