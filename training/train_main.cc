@@ -286,6 +286,8 @@ int main(int argc, char** argv) {
         if (k == "factored") {
           const auto v = a.substr(eq + 1);
           using f = training::train_options::factoring;
+          if (v != "average" && v != "sum" && v != "none")
+            throw std::invalid_argument("factored=" + v + ": expected average, sum or none");
           o.factored_output = v == "average" ? f::average : v == "sum" ? f::sum : f::none;
           continue;
         }
