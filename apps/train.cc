@@ -20,7 +20,7 @@ struct train_args {
        reversed_lists = false, operator_factors = false, open_untargeted = false;
   int threads = 1, epochs = 8, batch = 64, compositions = 1000, repeat = 2;
   int synthetic = 10000, min_type = 120, validation = 0;
-  float short_parts = 0, shared_places = 0, either = 0,
+  float short_parts = 0, shared_places = 0, either = 0, open_bias = 0,
         reused_places = static_cast<float>(data::synth_options{}.reused_places);
   std::string vectors;
   std::vector<std::string> validation_types;
@@ -106,6 +106,9 @@ command add_train(CLI::App& root) {
                    "a factored macro's operators share the raw operator tokens' factors");
   lifted->add_flag("--open-untargeted", args->open_untargeted,
                    "leave the program tokens no training target uses out of the loss");
+  lifted->add_option("--open-bias", args->open_bias,
+                     "add this to the output bias of the macros no training target uses, at export "
+                     "(calibrated stacking; the type-holdout models: 5, with --open-untargeted)");
   lifted->add_flag("--resume", args->resume, "continue from the checkpoint in --work");
   lifted->add_flag("--no-progress", args->no_progress, "no progress bar");
   auto rer = std::make_shared<command>(add_train_rer(*c.app));
@@ -152,6 +155,7 @@ command add_train(CLI::App& root) {
                                                     : factoring::none;
     o.operator_factors = args->operator_factors;
     o.open_untargeted = args->open_untargeted;
+    o.open_bias = args->open_bias;
     o.progress = !args->no_progress;
     return training::train_lifted(o, std::cerr);
 #else

@@ -1,9 +1,13 @@
 // SPDX-License-Identifier: MIT
 #include "macro_factors.hh"
 
+#include <algorithm>
 #include <map>
 #include <set>
+#include <sstream>
 #include <string_view>
+
+#include "lang2ltl/core/error.hh"
 
 #include "lang2ltl/ltl/formula.hh"
 #include "lang2ltl/ltl/patterns.hh"
@@ -66,6 +70,31 @@ program_factors macro_factors(bool operators_as_tokens) {
     pf.of_token.push_back(std::move(ids));
   }
   return pf;
+}
+
+void add_open_bias(model::weights& w, float delta, const std::vector<std::string>& tokens) {
+  const bool ensemble = w.meta.count("ensemble") > 0;
+  auto members = model::ensemble_members(model::weights(w));  // w stays as it was on an error
+  std::ostringstream record;
+  record << delta;
+  for (const auto& t : tokens) record << ' ' << t;
+  for (auto& m : members) {
+    if (m.meta.count("open_bias"))
+      throw error(error::kind::input, "open bias: the model already has one (" + m.meta.at("open_bias") + ")");
+    std::vector<std::string> vocab;
+    std::istringstream in(m.meta_at("program_vocab"));
+    for (std::string l; std::getline(in, l);) vocab.push_back(l);
+    auto bias = m.tensors.find("out.bias");
+    if (bias == m.tensors.end() || bias->second.numel() != static_cast<std::int64_t>(vocab.size()))
+      throw error(error::kind::model, "open bias: no out.bias of the program vocabulary's size");
+    for (const auto& t : tokens) {
+      auto it = std::find(vocab.begin(), vocab.end(), t);
+      if (it == vocab.end()) throw error(error::kind::input, "open bias: '" + t + "' is not a program token");
+      bias->second.data[static_cast<std::size_t>(it - vocab.begin())] += delta;
+    }
+    m.meta["open_bias"] = record.str();
+  }
+  w = ensemble ? model::make_ensemble(std::move(members)) : std::move(members.front());
 }
 
 }  // namespace lang2ltl::training

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "lang2ltl/model/weights.hh"
+
 namespace lang2ltl::training {
 
 /// One entry per program token (nlp::program_tokens() order): the factor ids it is made of.
@@ -24,5 +26,14 @@ struct program_factors {
 /// (pair patterns) or one place visited twice (counted patterns); every other token is its own
 /// single factor.
 program_factors macro_factors(bool operators_as_tokens = false);
+
+/// Calibrated stacking for a factored model (Chao et al., ECCV 2016): adds `delta` to the output
+/// bias of each token in `tokens` (program token names: the macros its training never
+/// targeted), in every member of `w`, and records the shift in metadata `open_bias`
+/// ("DELTA TOKEN..."). A positive delta favours the unseen macros over the seen ones, which an
+/// open model otherwise under-scores; it is chosen on an inner type holdout, never on test rows.
+/// Throws error{kind::input} for a token not in the model's program vocabulary, or when `w`
+/// already has an `open_bias`.
+void add_open_bias(model::weights& w, float delta, const std::vector<std::string>& tokens);
 
 }  // namespace lang2ltl::training

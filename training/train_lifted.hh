@@ -70,6 +70,9 @@ struct train_options {
   /// Leave the program tokens that no training target uses out of the training loss (else
   /// every step teaches that a held-out type's macro never comes).
   bool open_untargeted = false;
+  /// Added at export to the output bias of the macros no training target uses (calibrated
+  /// stacking, macro_factors.hh `add_open_bias`; metadata `open_bias`). Needs open_untargeted.
+  float open_bias = 0.0f;
   bool progress = true;          ///< the progress bar on `log`
 };
 

@@ -25,6 +25,7 @@
 #include "lang2ltl/ltl/parse.hh"
 #include "lang2ltl/model/weights.hh"
 #include "lang2ltl/nlp/embeddings.hh"
+#include "macro_factors.hh"
 #include "oov_map.hh"
 #include "train_lifted.hh"
 
@@ -223,6 +224,17 @@ int main(int argc, char** argv) {
       std::cerr << "wrote " << argv[2] << ": member " << k << " of " << argv[3] << "\n";
       return 0;
     }
+    if (what == "open-bias" && argc >= 6) {
+      // open-bias OUT IN DELTA TOKEN... : IN with DELTA added to the output bias of the named
+      // program tokens (the macros a factored type-fold model never saw), macro_factors.hh
+      auto w = model::load_weights(argv[3]);
+      std::vector<std::string> tokens(argv + 5, argv + argc);
+      training::add_open_bias(w, std::stof(argv[4]), tokens);
+      model::save_weights(w, argv[2]);
+      (void)nlp::load_lifted_translator(argv[2]);  // checks it loads
+      std::cerr << "wrote " << argv[2] << ": open bias " << argv[4] << " on " << tokens.size() << " token(s)\n";
+      return 0;
+    }
     if (what == "float16" && argc == 4) {
       // float16 OUT IN : IN with every tensor stored as float16 (half the bytes; docs/formats/weights.md)
       auto w = model::load_weights(argv[3]);
@@ -298,6 +310,7 @@ int main(int argc, char** argv) {
         }
         if (k == "operator_factors") { o.operator_factors = std::stoi(a.substr(eq + 1)) != 0; continue; }
         if (k == "open_untargeted") { o.open_untargeted = std::stoi(a.substr(eq + 1)) != 0; continue; }
+        if (k == "open_bias") { o.open_bias = std::stof(a.substr(eq + 1)); continue; }
         if (k == "label_smoothing") { o.label_smoothing = std::stof(a.substr(eq + 1)); continue; }
         if (k == "dropout") { o.dropout = std::stof(a.substr(eq + 1)); continue; }
         if (k == "word_dropout") { o.word_dropout = std::stof(a.substr(eq + 1)); continue; }

@@ -232,6 +232,8 @@ std::string join_lines(const std::vector<std::string>& v) {
 }  // namespace
 
 int train_lifted(const train_options& o, std::ostream& log) {
+  if (o.open_bias != 0.0f && !o.open_untargeted)
+    throw error(error::kind::input, "open bias: needs the untargeted tokens left out of the loss (open_untargeted)");
   torch::manual_seed(static_cast<std::uint64_t>(o.seed));
   torch::set_num_threads(std::max(1, o.threads));
   corpus_options co;
@@ -286,6 +288,7 @@ int train_lifted(const train_options& o, std::ostream& log) {
   // training softmax: the loss does not teach that they never come, and their factored scores
   // are learned only through the factors they share.
   torch::Tensor untargeted;
+  std::vector<std::string> open_macros;  // the macros no target uses, for o.open_bias
   if (o.open_untargeted) {
     std::vector<bool> used(nlp::program_tokens().size(), false);
     for (const auto& e : ex)
@@ -295,7 +298,15 @@ int train_lifted(const train_options& o, std::ostream& log) {
     for (std::size_t t = 0; t < used.size(); ++t)
       if (!used[t]) untargeted[static_cast<std::int64_t>(t)] = -1e4, ++n;
     log << n << " program tokens no training target uses left out of the loss\n";
+    for (auto name : nlp::pattern_names())
+      if (!used[static_cast<std::size_t>(nlp::program_token_id(name))]) open_macros.emplace_back(name);
   }
+  // The weights as shipped: exported, with the open macros' bias shifted by o.open_bias.
+  auto exported = [&](std::map<std::string, std::string> meta) {
+    auto w = export_weights(net, std::move(meta));
+    if (o.open_bias != 0.0f) add_open_bias(w, o.open_bias, open_macros);
+    return w;
+  };
   torch::optim::Adam opt(net->parameters(), torch::optim::AdamOptions(o.lr));
 
   std::string oov_text;
@@ -347,7 +358,7 @@ int train_lifted(const train_options& o, std::ostream& log) {
   auto validate = [&]() -> double {
     if (corp.validation.empty()) return -1;
     net->eval();
-    auto w = std::make_shared<const model::weights>(export_weights(net, make_meta(0)));
+    auto w = std::make_shared<const model::weights>(exported(make_meta(0)));
     nlp::lifted_translator tr(w);
     int ok = 0;
     for (const auto& r : corp.validation) {
@@ -479,7 +490,7 @@ int train_lifted(const train_options& o, std::ostream& log) {
   double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   net->eval();
   auto meta = make_meta(total_s);
-  auto w = export_weights(net, meta);
+  auto w = exported(meta);
   if (auto parent = fs::path(o.out).parent_path(); !parent.empty()) fs::create_directories(parent);
   model::save_weights(w, o.out);
   log << "wrote " << o.out << " (" << w.num_parameters() << " parameters) after "
