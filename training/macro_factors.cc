@@ -8,7 +8,6 @@
 #include <string_view>
 
 #include "lang2ltl/core/error.hh"
-
 #include "lang2ltl/ltl/formula.hh"
 #include "lang2ltl/ltl/patterns.hh"
 #include "lang2ltl/nlp/program.hh"

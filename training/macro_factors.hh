@@ -7,7 +7,8 @@
 /// network whose macro scores and embeddings are averages (or sums) of these factors can score
 /// a macro it never saw as a target from the factors it shares with those it saw (type
 /// holdout: "visit" shares "&>F" with the ordered visit and "F>ap" with patrolling). Derived
-/// from the pattern catalogue alone, never from data.
+/// from the pattern catalogue alone, never from data. `add_open_bias` then calibrates such a
+/// model's unseen macros against the seen ones.
 
 #include <string>
 #include <vector>
