@@ -108,7 +108,8 @@ command add_train(CLI::App& root) {
                    "leave the program tokens no training target uses out of the loss");
   lifted->add_option("--open-bias", args->open_bias,
                      "add this to the output bias of the macros no training target uses, at export "
-                     "(calibrated stacking; the type-holdout models: 5, with --open-untargeted)");
+                     "(calibrated stacking; the type-holdout models: 2 to 7, chosen per fold, with "
+                     "--open-untargeted)");
   lifted->add_flag("--resume", args->resume, "continue from the checkpoint in --work");
   lifted->add_flag("--no-progress", args->no_progress, "no progress bar");
   auto rer = std::make_shared<command>(add_train_rer(*c.app));
