@@ -33,6 +33,7 @@ struct data_args {
   bool test = false;
   bool strict = false;
   bool held_out = false;
+  bool punctuated = false;
   // synth
   std::size_t n = 1000;
   std::uint64_t seed = 1;
@@ -164,7 +165,17 @@ int run_split(const data_args& a) {
               << " rows (test set: " << test.size() << ")\n";
     return exit_ok;
   }
-  // The test set, with props rebuilt from the CSV row and prop_perm.
+  // The test set, with props rebuilt from the CSV row and prop_perm; with --punctuated, the
+  // utterance of the punctuated CSV's row, its letters permuted the same way.
+  std::vector<data::lifted_example> punctuated;
+  if (a.punctuated) {
+    const auto path = (std::filesystem::path(a.csv).parent_path() /
+                       "symbolic_batch12_noperm_pun.csv").string();
+    punctuated = load_csv(path);
+    if (punctuated.size() != rows.size())
+      throw usage_error(path + ": " + std::to_string(punctuated.size()) + " rows, but " + a.csv +
+                        " has " + std::to_string(rows.size()));
+  }
   std::vector<data::lifted_example> out_rows;
   out_rows.reserve(test.size());
   for (const auto& r : test) {
@@ -184,6 +195,8 @@ int run_split(const data_args& a) {
         auto it = subst.find(p);
         e.props.push_back(it == subst.end() ? p : it->second);
       }
+      if (a.punctuated)
+        e.utterance = data::permuted_utterance(punctuated[static_cast<std::size_t>(r.csv_row)], r);
     }
     out_rows.push_back(std::move(e));
   }
@@ -361,6 +374,11 @@ command add_data(CLI::App& root) {
   split->add_flag("--strict", a->strict,
                   "training set: also drop CSV rows that repeat a tested utterance and formula "
                   "(the paper kept such copies in utterance holdouts)");
+  split->add_flag("--punctuated", a->punctuated,
+                  "test set: each command as people typed it, with its punctuation (the "
+                  "utterance of symbolic_batch12_noperm_pun.csv, beside --csv, letters permuted "
+                  "as the test row's); the shared test sets carry none")
+      ->excludes(train);
   split->add_flag("--held-out", a->held_out,
                   "print what the split keeps out of training: 'type T' and 'pair T N' lines");
 

@@ -29,6 +29,7 @@ struct translate_args {
   int beam = nlp::decode_options{}.beam;
   float unsure_margin = pipeline::pipeline_options{}.unsure_margin;
   bool json = false;
+  float clause_margin = nlp::decode_options{}.clause_margin;
 };
 
 std::vector<std::string> read_lines(const std::string& path) {
@@ -44,7 +45,7 @@ std::vector<std::string> read_lines(const std::string& path) {
 int run_lifted(const translate_args& a) {
   if (!a.map.empty()) throw usage_error("translate: --lifted takes no --map");
   auto tr = nlp::load_lifted_translator(lifted_model_path(a.models));
-  nlp::decode_options opt{.beam = a.beam};
+  nlp::decode_options opt{.beam = a.beam, .clause_margin = a.clause_margin};
   auto print = [&](const std::string& cmd, const nlp::lifted_translation& t) {
     if (a.json) {
       auto alternatives = nlohmann::json::array();
@@ -53,6 +54,11 @@ int run_lifted(const translate_args& a) {
       nlohmann::json j{{"command", cmd}, {"lifted", {{"command", cmd}, {"ltl", t.ltl}}},
                        {"program", t.program}, {"log_prob", t.log_prob},
                        {"alternatives", alternatives}};
+      if (!t.clauses.empty()) {
+        j["clauses"] = t.clauses;
+        j["sentence_ltl"] = t.sentence_ltl;
+        j["sentence_margin"] = t.sentence_margin;
+      }
       std::cout << j.dump() << "\n";
     } else {
       std::cout << t.ltl << "\n";
@@ -196,7 +202,8 @@ int run_batch(const translate_args& a, const pipeline::pipeline& pl, map_cache& 
 int run_pipeline(const translate_args& a) {
   if (a.beam < 1) throw usage_error("--beam: must be at least 1");
   auto parts = load_pipeline_components(a.models);
-  pipeline::pipeline pl(parts, {.decode = {.beam = a.beam}, .unsure_margin = a.unsure_margin});
+  pipeline::pipeline pl(parts, {.decode = {.beam = a.beam, .clause_margin = a.clause_margin},
+                                .unsure_margin = a.unsure_margin});
   map_cache maps(*parts);
   if (!a.batch.empty()) {
     if (!a.command.empty()) throw usage_error("translate: give a COMMAND or --batch, not both");
@@ -240,6 +247,12 @@ command add_translate(CLI::App& root) {
                     "warn, and give the other reading (JSON \"other_reading\"), when the lifted "
                     "translator found a reading of another meaning less than this many nats "
                     "below the best (0: never)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 100.0));
+  c.app->add_option("--clause-margin", a->clause_margin,
+                    "also read a command of several clauses clause by clause, and take that "
+                    "reading when the sentence model gives it at most this many nats less than "
+                    "its best (a warning says so; 0: read every command whole)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 100.0));
   c.app->add_flag("--json", a->json, "one JSON object per command (DESIGN §4 fields)");

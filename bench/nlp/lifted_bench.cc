@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The lifted translator's speed: model load, one command on one core (with p50 / p99 over the
-// utt_0.2_0 test commands as counters), and batch throughput on 2 threads.
+// utt_0.2_0 test commands as counters; also the same commands as people typed them, with their
+// punctuation, read whole or also clause by clause), and batch throughput on 2 threads.
 //   bench_nlp --benchmark_filter=Lifted
 #include <benchmark/benchmark.h>
 
@@ -9,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "lang2ltl/data/lifted_dataset.hh"
 #include "lang2ltl/data/splits.hh"
 #include "lang2ltl/nlp/lifted_translator.hh"
 
@@ -18,15 +20,31 @@ using namespace lang2ltl;
 
 const std::string model_path = std::string(L2L_SOURCE_DIR) + "/models/lifted_default.l2lw";
 
-std::vector<std::string> commands() {
-  std::ifstream in(std::string(L2L_SHARED_DIR) +
-                       "/data/lang2ltl_lifted/splits/utt_0.2_0.test.tsv.gz",
-                   std::ios::binary);
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
   std::ostringstream s;
   s << in.rdbuf();
-  auto rows = data::parse_split_tsv(data::gunzip(s.str()));
+  return s.str();
+}
+
+const std::string lifted_dir = std::string(L2L_SHARED_DIR) + "/data/lang2ltl_lifted";
+
+std::vector<data::split_row> test_rows() {
+  return data::parse_split_tsv(data::gunzip(slurp(lifted_dir + "/splits/utt_0.2_0.test.tsv.gz"))).value;
+}
+
+std::vector<std::string> commands() {
   std::vector<std::string> out;
-  for (const auto& r : rows.value) out.push_back(r.utterance);
+  for (const auto& r : test_rows()) out.push_back(r.utterance);
+  return out;
+}
+
+// The same commands with the punctuation people typed (symbolic_batch12_noperm_pun.csv).
+std::vector<std::string> typed_commands() {
+  const auto pun = data::parse_lifted_csv(slurp(lifted_dir + "/symbolic_batch12_noperm_pun.csv")).value;
+  std::vector<std::string> out;
+  for (const auto& r : test_rows())
+    out.push_back(data::permuted_utterance(pun.at(static_cast<std::size_t>(r.csv_row)), r));
   return out;
 }
 
@@ -55,6 +73,27 @@ void BM_LiftedOneCommand(benchmark::State& state) {
   state.counters["p99_us"] = us[std::min(us.size() - 1, us.size() * 99 / 100)];
 }
 BENCHMARK(BM_LiftedOneCommand)->Arg(1)->Arg(4)->Unit(benchmark::kMicrosecond)->MinTime(3.0);
+
+// Beam 4; arg 1: the default clause margin (clause by clause where there are clauses), 0: whole.
+void BM_LiftedOneTypedCommand(benchmark::State& state) {
+  auto t = nlp::load_lifted_translator(model_path);
+  auto cmds = typed_commands();
+  nlp::decode_options opt;
+  if (state.range(0) == 0) opt.clause_margin = 0;
+  std::vector<double> us;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    auto t0 = std::chrono::steady_clock::now();
+    // a prime stride, so that a short run still samples every pattern (the rows are by pattern)
+    auto r = t.translate(cmds[(i++ * 7919) % cmds.size()], opt);
+    benchmark::DoNotOptimize(r);
+    us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+  }
+  std::sort(us.begin(), us.end());
+  state.counters["p50_us"] = us[us.size() / 2];
+  state.counters["p99_us"] = us[std::min(us.size() - 1, us.size() * 99 / 100)];
+}
+BENCHMARK(BM_LiftedOneTypedCommand)->Arg(1)->Arg(0)->Unit(benchmark::kMicrosecond)->MinTime(3.0);
 
 void BM_LiftedBatch(benchmark::State& state) {
   auto t = nlp::load_lifted_translator(model_path);

@@ -245,7 +245,10 @@ held_out held_out_by(std::span<const lifted_example> csv_rows,
   return h;
 }
 
-std::string permuted_formula(const lifted_example& csv_row, const split_row& row) {
+namespace {
+
+// letter i of a b c d h -> prop_perm[i]
+std::map<std::string, std::string, std::less<>> permutation_of(const split_row& row) {
   std::map<std::string, std::string, std::less<>> subst;
   const auto letters = paper_letters();
   std::size_t i = 0, start = 0;
@@ -259,7 +262,38 @@ std::string permuted_formula(const lifted_example& csv_row, const split_row& row
     ++i;
     start = end;
   }
-  return substitute_tokens(csv_row.ltl, subst);
+  return subst;
+}
+
+bool is_word_byte(char c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+         c == '\'' || (static_cast<unsigned char>(c) & 0x80) != 0;
+}
+
+}  // namespace
+
+std::string permuted_formula(const lifted_example& csv_row, const split_row& row) {
+  return substitute_tokens(csv_row.ltl, permutation_of(row));
+}
+
+std::string permuted_utterance(const lifted_example& csv_row, const split_row& row) {
+  const auto subst = permutation_of(row);
+  const std::string_view text = csv_row.utterance;
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t i = 0; i < text.size();) {
+    if (!is_word_byte(text[i])) {
+      out += text[i++];
+      continue;
+    }
+    std::size_t j = i;
+    while (j < text.size() && is_word_byte(text[j])) ++j;
+    const auto word = text.substr(i, j - i);
+    const auto it = subst.find(word);
+    out += it == subst.end() ? word : std::string_view(it->second);
+    i = j;
+  }
+  return out;
 }
 
 }  // namespace lang2ltl::data

@@ -152,4 +152,36 @@ std::vector<decoded_program> decode_programs(std::span<const ensemble_member> me
   return done;
 }
 
+float score_program(std::span<const ensemble_member> members, int n_slots, int n_counts,
+                    std::span<const std::int32_t> program, const decode_options& o) {
+  if (members.empty()) throw std::invalid_argument("score_program: no network");
+  const int V = members[0].net->config().vocab_out;
+  for (const auto& m : members) {
+    if (m.source.empty()) throw std::invalid_argument("score_program: empty source");
+    if (m.net->config().vocab_out != V)
+      throw std::invalid_argument("score_program: members differ in program vocabulary");
+  }
+  std::vector<float> logits(static_cast<std::size_t>(V)), scratch(static_cast<std::size_t>(V));
+  hypothesis h{std::vector<model::decoder_state>(members.size()),
+               program_grammar(n_slots, n_counts, o.max_length, o.cover_slots), {}, 0,
+               program_bos};
+  std::vector<model::encoded_source> srcs;
+  srcs.reserve(members.size());
+  for (std::size_t m = 0; m < members.size(); ++m)
+    srcs.push_back(members[m].net->encode(members[m].source, h.states[m]));
+  const float none = -std::numeric_limits<float>::infinity();
+  for (std::size_t i = 0; i <= program.size(); ++i) {
+    const std::int32_t tok = i < program.size() ? program[i] : program_eos;
+    if (tok < 0 || tok >= V || !h.grammar.allows(tok)) return none;
+    next_log_probs(members, srcs, h, logits, scratch);
+    h.log_prob += logits[static_cast<std::size_t>(tok)];
+    if (!std::isfinite(h.log_prob)) return none;
+    h.grammar.push(tok);
+    if (tok == program_eos) break;
+    h.tokens.push_back(tok);
+    h.last = tok;
+  }
+  return h.log_prob;
+}
+
 }  // namespace lang2ltl::nlp

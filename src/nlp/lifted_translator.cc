@@ -3,11 +3,13 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cctype>
 #include <mutex>
 #include <sstream>
 #include <thread>
 
 #include "lang2ltl/core/error.hh"
+#include "lang2ltl/nlp/clauses.hh"
 #include "lang2ltl/nlp/program.hh"
 
 namespace lang2ltl::nlp {
@@ -100,17 +102,107 @@ void lifted_translator::check_members() const {
 
 lifted_translation lifted_translator::translate(std::string_view command,
                                                 const decode_options& options) const {
-  auto cmd = tokenize_lifted(command);
+  const auto cmd = tokenize_lifted(command);
   if (cmd.tokens.size() > 1024) report_limit_error("lifted command longer than 1024 tokens");
+  auto whole = translate_whole(cmd, options);
+  if (options.clause_margin > 0) {
+    if (auto by_clauses = read_by_clauses(command, cmd, whole, options))
+      return std::move(*by_clauses);
+  }
+  return whole;
+}
+
+namespace {
+
+// A clause's program in the sentence's slot and count numbering: slot @k of the clause is the
+// sentence's slot of the same letter, count #k the sentence's #(k + count_offset). False when
+// a letter has no slot in the sentence (past its 16th).
+bool renumber(const std::vector<std::string>& program, const tokenized_command& clause,
+              const tokenized_command& sentence, std::size_t count_offset,
+              std::vector<std::string>& out) {
+  for (const auto& t : program) {
+    const bool numbered = t.size() > 1 && (t[0] == '@' || t[0] == '#') &&
+                          std::isdigit(static_cast<unsigned char>(t[1]));
+    if (!numbered) {
+      out.push_back(t);
+      continue;
+    }
+    const auto k = static_cast<std::size_t>(std::stoi(t.substr(1)));
+    if (t[0] == '#') {
+      out.push_back("#" + std::to_string(k + count_offset));
+      continue;
+    }
+    const auto& letter = clause.letters.at(k);
+    const auto it = std::find(sentence.letters.begin(), sentence.letters.end(), letter);
+    if (it == sentence.letters.end()) return false;
+    out.push_back("@" + std::to_string(it - sentence.letters.begin()));
+  }
+  return true;
+}
+
+}  // namespace
+
+std::optional<lifted_translation> lifted_translator::read_by_clauses(
+    std::string_view command, const tokenized_command& cmd, const lifted_translation& whole,
+    const decode_options& options) const {
+  const auto parts = split_clauses(command);
+  if (parts.size() < 2) return std::nullopt;
+  lifted_translation c;
+  // a left-nested conjunction: & & p1 p2 p3
+  c.program.assign(parts.size() - 1, "&");
+  std::size_t counts = 0;  // the count tokens of the clauses before
+  for (const auto part : parts) {
+    const auto clause = tokenize_lifted(part);
+    const auto t = translate_whole(clause, options);
+    if (!renumber(t.program, clause, cmd, counts, c.program)) return std::nullopt;
+    counts += clause.counts.size();
+    c.log_prob += t.log_prob;
+    c.clauses.emplace_back(part);
+  }
+  if (counts != cmd.counts.size()) return std::nullopt;  // a count past the 8th: keep whole
+  auto f = expand_program(c.program, cmd);
+  if (!f.ok()) throw error(error::kind::internal, "clause program does not expand: " + f.message());
+  if (f.value == whole.ltl) return std::nullopt;
+  c.sentence_margin = whole.log_prob - score(cmd, c.program, options);
+  if (!(c.sentence_margin <= options.clause_margin)) return std::nullopt;
+  c.ltl = std::move(f.value);
+  c.sentence_ltl = whole.ltl;
+  return c;
+}
+
+std::vector<std::vector<std::int32_t>> lifted_translator::source_ids(
+    const tokenized_command& cmd) const {
   std::vector<std::vector<std::int32_t>> ids(members_.size());
-  std::vector<ensemble_member> nets;
-  nets.reserve(members_.size());
   for (std::size_t m = 0; m < members_.size(); ++m) {
     ids[m].reserve(cmd.tokens.size() + 1);
     for (const auto& t : cmd.tokens) ids[m].push_back(members_[m].source_id(t));
     if (ids[m].empty()) ids[m].push_back(vocabulary::unk_id);
-    nets.push_back({&members_[m].net, ids[m]});
   }
+  return ids;
+}
+
+std::vector<ensemble_member> lifted_translator::networks(
+    const std::vector<std::vector<std::int32_t>>& ids) const {
+  std::vector<ensemble_member> nets;
+  nets.reserve(members_.size());
+  for (std::size_t m = 0; m < members_.size(); ++m) nets.push_back({&members_[m].net, ids[m]});
+  return nets;
+}
+
+float lifted_translator::score(const tokenized_command& cmd, const std::vector<std::string>& program,
+                               const decode_options& options) const {
+  const auto ids = source_ids(cmd);
+  const auto nets = networks(ids);
+  std::vector<std::int32_t> prog;
+  for (const auto& t : program) prog.push_back(program_token_id(t));
+  return score_program(nets, static_cast<int>(cmd.letters.size()),
+                       static_cast<int>(cmd.counts.size()), prog, options);
+}
+
+lifted_translation lifted_translator::translate_whole(const tokenized_command& cmd,
+                                                      const decode_options& options) const {
+  const auto ids = source_ids(cmd);
+  const auto nets = networks(ids);
   const auto found = decode_programs(nets, static_cast<int>(cmd.letters.size()),
                                      static_cast<int>(cmd.counts.size()), options);
   const auto toks = program_tokens();

@@ -285,6 +285,15 @@ translation pipeline::translate(std::string_view command, const prepared_map* ma
     return it == name_of.end() ? prop.ap_name() : it->second;
   };
   t.explanation = explain(*t.formula, eo);
+  if (!t.lifted.clauses.empty()) {
+    if (auto whole = ltl::parse_lbt(t.lifted.sentence_ltl); whole.ok()) {
+      char nats[32];
+      std::snprintf(nats, sizeof nats, "%.2f", static_cast<double>(t.lifted.sentence_margin));
+      t.warnings.push_back("read clause by clause; read as one sentence, the command would mean: " +
+                           explain(ltl::substitute(whole.value, by_letter), eo) + " (" + nats +
+                           " nats more likely to the sentence model); confirm before acting");
+    }
+  }
 
   // 7. How sure the reading is: the best other reading the beam finished within
   // `unsure_margin` nats whose grounded formula has another language.

@@ -6,6 +6,7 @@
 
 #include "data/shared_data.hh"
 
+#include <cctype>
 #include <fstream>
 #include <map>
 #include <set>
@@ -132,6 +133,39 @@ TEST(splits, test_sets_are_disjoint_from_training_sets) {
     }
   }
   EXPECT_EQ(total, 152935u);
+}
+
+// The punctuated CSV's commands, letters permuted as each test row's, are the test rows'
+// commands with their punctuation: stripped of it they are the shared utterances (which also
+// write "cannot" as "can not").
+TEST(splits, punctuated_commands_are_the_test_commands_as_typed) {
+  static const std::vector<lifted_example> pun = [] {
+    auto p = parse_lifted_csv(slurp(k_lifted + "symbolic_batch12_noperm_pun.csv"));
+    EXPECT_TRUE(p.ok()) << p.message();
+    return p.value;
+  }();
+  ASSERT_EQ(pun.size(), csv_rows().size());
+  const auto plain = [](std::string_view s) {
+    std::string words, out;
+    for (char c : s) {
+      const bool w = std::isalnum(static_cast<unsigned char>(c)) || c == '\'';
+      words += w ? static_cast<char>(std::tolower(static_cast<unsigned char>(c))) : ' ';
+    }
+    std::istringstream in(words);
+    for (std::string t; in >> t;) out += (out.empty() ? "" : " ") + (t == "cannot" ? std::string("can not") : t);
+    return out;
+  };
+  std::size_t with_punctuation = 0;
+  for (const auto& name : split_names()) {
+    if (holdout_of(name) != holdout::utterance) continue;
+    SCOPED_TRACE(name);
+    for (const auto& r : read_split(name)) {
+      const auto typed = permuted_utterance(pun[static_cast<std::size_t>(r.csv_row)], r);
+      ASSERT_EQ(plain(typed), plain(r.utterance)) << "csv_row " << r.csv_row;
+      with_punctuation += typed.find_first_of(",.;") != std::string::npos;
+    }
+  }
+  EXPECT_GT(with_punctuation, 10000u);
 }
 
 }  // namespace

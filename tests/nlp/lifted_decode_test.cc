@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <memory>
 #include <random>
+#include <limits>
 #include <set>
 
 #include "lang2ltl/ltl/parse.hh"
@@ -96,6 +97,26 @@ TEST(LiftedDecode, EveryFinishedProgramComesBestFirst) {
     EXPECT_EQ(decode_programs(std::span(&one, 1), n_slots, 0, {.beam = 1, .max_length = 24}).size(), 1u);
   }
   EXPECT_GT(several, 10);
+}
+
+TEST(LiftedDecode, ScoringAFinishedProgramGivesItsSearchScore) {
+  // score_program re-scores what the search finished to the same log-probability, and gives
+  // -infinity to a program the grammar forbids.
+  model::seq2seq net(tiny());
+  std::mt19937 rng(11);
+  for (int trial = 0; trial < 40; ++trial) {
+    std::vector<std::int32_t> src(1 + rng() % 10);
+    for (auto& t : src) t = static_cast<std::int32_t>(2 + rng() % 18);
+    const int n_slots = 1 + static_cast<int>(rng() % 4);
+    const decode_options o{.beam = 1 + trial % 4, .max_length = 24};
+    const ensemble_member one{&net, src};
+    for (const auto& d : decode_programs(std::span(&one, 1), n_slots, 0, o))
+      EXPECT_NEAR(score_program(std::span(&one, 1), n_slots, 0, d.tokens, o), d.log_prob, 1e-4);
+    // a program that leaves offered slots unused, or stops half-way, is not one the grammar allows
+    const std::vector<std::int32_t> half{program_token_id("&")};
+    EXPECT_EQ(score_program(std::span(&one, 1), n_slots, 0, half, o),
+              -std::numeric_limits<float>::infinity());
+  }
 }
 
 }  // namespace

@@ -54,6 +54,52 @@ TEST(LiftedTranslator, AlternativesAreOtherFormulasBestFirst) {
   EXPECT_TRUE(shipped().translate("go to a then b", {.beam = 1}).alternatives.empty());
 }
 
+// The shipped default reads this sentence whole as its first clause alone (a sequenced
+// visit: the beam lost the conjunction early); clause by clause it keeps the second, and the
+// sentence model puts that reading within the default margin of its best.
+TEST(LiftedTranslator, ADroppedClauseIsReadClauseByClause) {
+  const std::string cmd =
+      "go to a , then b , and once you have visited a , never go to b after that";
+  const auto whole = shipped().translate(cmd, {.clause_margin = 0});
+  ASSERT_EQ(whole.ltl, pattern("sequenced_visit", {"a", "b"}));
+  EXPECT_TRUE(whole.clauses.empty());
+  const auto t = shipped().translate(cmd);
+  EXPECT_EQ(t.ltl, "& " + pattern("sequenced_visit", {"a", "b"}) + " " +
+                       pattern("future_avoidance", {"a", "b"}));
+  EXPECT_EQ(t.clauses, (std::vector<std::string>{
+                           "go to a , then b", "once you have visited a , never go to b after that"}));
+  EXPECT_EQ(t.sentence_ltl, whole.ltl);
+  EXPECT_GT(t.sentence_margin, 0.f);
+  EXPECT_LE(t.sentence_margin, decode_options{}.clause_margin);
+  EXPECT_TRUE(t.alternatives.empty());
+  // the program is the clauses' programs in the sentence's numbering, and expands to `ltl`
+  EXPECT_EQ(expand_program(t.program, tokenize_lifted(cmd)).value, t.ltl);
+  // a margin below the sentence model's keeps the sentence reading
+  EXPECT_EQ(shipped().translate(cmd, {.clause_margin = t.sentence_margin / 2}).ltl, whole.ltl);
+}
+
+// Clause by clause, b is the right clause's @0 but the sentence's @1.
+TEST(LiftedTranslator, ClauseProgramsAreRenumbered) {
+  const auto t = shipped().translate(
+      "go to a , then b , and once you have been to b , never visit a again");
+  ASSERT_EQ(t.clauses.size(), 2u);
+  EXPECT_EQ(t.program, (std::vector<std::string>{"&", "sequenced_visit", "@0", "@1", ";",
+                                                 "future_avoidance", "@1", "@0"}));
+  EXPECT_EQ(t.ltl, "& " + pattern("sequenced_visit", {"a", "b"}) + " " +
+                       pattern("future_avoidance", {"b", "a"}));
+}
+
+// A list is one clause, and a reading the sentence model finds far less likely than its own is
+// not taken: "you can go to a" permits, the clause alone would demand.
+TEST(LiftedTranslator, ASentenceReadWholeStaysWhole) {
+  for (const std::string cmd : {"visit a , b , and c", "go to a , then b , and always avoid c",
+                                "you can go to a , but you must go to b as soon as you go to a"}) {
+    const auto t = shipped().translate(cmd);
+    EXPECT_TRUE(t.clauses.empty()) << cmd;
+    EXPECT_EQ(t.ltl, shipped().translate(cmd, {.clause_margin = 0}).ltl) << cmd;
+  }
+}
+
 TEST(LiftedTranslator, BatchMatchesOneByOne) {
   std::vector<std::string> cmds{"visit a", "never visit b", "go to a then b", "", "keep visiting d",
                                 "zzz qqq unknown words only"};

@@ -201,7 +201,9 @@ TEST(Pipeline, AnotherReadingCloseToTheBestIsReportedWithItsReadBack) {
 
   // the default margin flags only readings closer than it
   const auto d = pl::pipeline(shipped()).translate(command, &house());
-  if (d.other_reading) EXPECT_LT(d.other_reading->margin, pl::pipeline_options{}.unsure_margin);
+  if (d.other_reading) {
+    EXPECT_LT(d.other_reading->margin, pl::pipeline_options{}.unsure_margin);
+  }
 }
 
 }  // namespace

@@ -93,4 +93,9 @@ held_out held_out_by(std::span<const lifted_example> csv_rows,
 /// replaced by prop_perm[i]. The shared data promise this equals `row.ltl`.
 std::string permuted_formula(const lifted_example& csv_row, const split_row& row);
 
+/// The same for the CSV row's utterance, word by word: a letter of a b c d h that stands as a
+/// word ("a," "b.") is replaced, and everything else, punctuation and spacing included, is kept.
+/// With the punctuated CSV's row this is the test row's command with the commas people typed.
+std::string permuted_utterance(const lifted_example& csv_row, const split_row& row);
+
 }  // namespace lang2ltl::data

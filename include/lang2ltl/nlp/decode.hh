@@ -19,6 +19,13 @@ struct decode_options {
   int max_length = 96;   ///< most program tokens (bounds the formula's depth too)
   /// Only programs that use every slot the command offers (program_grammar's cover_slots).
   bool cover_slots = true;
+  /// The lifted translator's, not the search's: a command of several clauses (nlp/clauses.hh)
+  /// is also read clause by clause, and the clauses' conjunction is taken instead of the
+  /// sentence's best reading when the sentence model gives it at most this many nats less
+  /// (`lifted_translation::clauses`). The beam can lose such a reading early (its first token,
+  /// the conjunction, scores low) although the whole program scores close to the best. 0: read
+  /// every command whole. docs/training.md, "Reading clause by clause", has how 1 was chosen.
+  float clause_margin = 1.0f;
 };
 
 /// A decoded program (token ids without <s> / </s>) and its log-probability under the model
@@ -54,5 +61,12 @@ decoded_program decode_program(std::span<const ensemble_member> members, int n_s
 std::vector<decoded_program> decode_programs(std::span<const ensemble_member> members,
                                              int n_slots, int n_counts,
                                              const decode_options& options = {});
+
+/// The log-probability the ensemble gives a program (token ids without <s> / </s>), the way
+/// the search scores it: grammar-renormalized at each step. -infinity when the grammar does not
+/// allow the program (ill-typed, too long, or not covering the offered slots).
+/// \pre `members` is not empty; every source is not empty.
+float score_program(std::span<const ensemble_member> members, int n_slots, int n_counts,
+                    std::span<const std::int32_t> program, const decode_options& options = {});
 
 }  // namespace lang2ltl::nlp

@@ -7,6 +7,7 @@
 /// `translate` / `translate_lifted` / `translate_batch`. Immutable and thread-safe once built.
 
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -36,6 +37,14 @@ struct lifted_translation {
   /// greedy decoding. `log_prob - alternatives[0].log_prob` is the margin over the next formula
   /// text (the pipeline's `other_reading` skips texts of the same language).
   std::vector<lifted_alternative> alternatives;
+  /// Read clause by clause (`decode_options::clause_margin`): the clauses, as they stand in the
+  /// command, whose readings `ltl` conjoins; empty when the command was read whole. Then
+  /// `log_prob` is the sum of the clauses' log-probabilities, `alternatives` is empty (the
+  /// beam's other readings were of the whole sentence), `sentence_ltl` is the sentence's best
+  /// reading, and `sentence_margin` how many nats less the sentence model gives `ltl`'s program.
+  std::vector<std::string> clauses;
+  std::string sentence_ltl;
+  float sentence_margin = 0;
 };
 
 class lifted_translator {
@@ -78,6 +87,20 @@ class lifted_translator {
     std::int32_t source_id(const std::string& token) const;
   };
   void check_members() const;
+  /// Each member's source ids for `cmd`, and the members with them (the spans point into `ids`).
+  std::vector<std::vector<std::int32_t>> source_ids(const tokenized_command& cmd) const;
+  std::vector<ensemble_member> networks(const std::vector<std::vector<std::int32_t>>& ids) const;
+  /// The ensemble's log-probability of `program` (token strings) for `cmd`.
+  float score(const tokenized_command& cmd, const std::vector<std::string>& program,
+              const decode_options& options) const;
+  lifted_translation translate_whole(const tokenized_command& cmd,
+                                     const decode_options& options) const;
+  /// The command read clause by clause, when that reading differs from `whole` and the sentence
+  /// model puts it within `options.clause_margin` nats of `whole`.
+  std::optional<lifted_translation> read_by_clauses(std::string_view command,
+                                                    const tokenized_command& cmd,
+                                                    const lifted_translation& whole,
+                                                    const decode_options& options) const;
   std::vector<member> members_;
 };
 
