@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -204,6 +206,31 @@ TEST(Pipeline, AnotherReadingCloseToTheBestIsReportedWithItsReadBack) {
   if (d.other_reading) {
     EXPECT_LT(d.other_reading->margin, pl::pipeline_options{}.unsure_margin);
   }
+}
+
+// A command read clause by clause says so: the clauses, the sentence's own reading read back
+// in a warning, and both in the JSON answer.
+TEST(Pipeline, AClauseByClauseReadingIsReadBackAsAWarning) {
+  const std::string command =
+      "go to the kitchen counter, then the bookshelf, and once you have visited the kitchen "
+      "counter, never go to the bookshelf after that";
+  const auto t = pl::pipeline(shipped()).translate(command, &house());
+  ASSERT_TRUE(t.grounded());
+  ASSERT_EQ(t.lifted.clauses.size(), 2u);
+  const auto warning = std::find_if(t.warnings.begin(), t.warnings.end(), [](const std::string& w) {
+    return w.rfind("read clause by clause", 0) == 0;
+  });
+  ASSERT_NE(warning, t.warnings.end());
+  EXPECT_NE(warning->find("kitchen counter"), std::string::npos) << *warning;
+  const auto j = nlohmann::json::parse(pl::translation_json(t));
+  EXPECT_EQ(j["lifted"]["clauses"].size(), 2u);
+  EXPECT_EQ(j["lifted"]["sentence_ltl"], t.lifted.sentence_ltl);
+  EXPECT_TRUE(j["lifted"]["sentence_margin"].is_number());
+  // read whole, nothing of it
+  const auto whole = pl::pipeline(shipped(), {.decode = {.clause_margin = 0}}).translate(command, &house());
+  EXPECT_TRUE(whole.lifted.clauses.empty());
+  EXPECT_TRUE(nlohmann::json::parse(pl::translation_json(whole))["lifted"]["sentence_ltl"].is_null());
+  EXPECT_FALSE(*whole.formula == *t.formula);
 }
 
 }  // namespace
