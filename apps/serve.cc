@@ -52,6 +52,7 @@ struct serve_args {
   std::vector<std::string> maps;
   unsigned threads = 0;
   int beam = nlp::decode_options{}.beam;
+  float clause_margin = nlp::decode_options{}.clause_margin;
   bool quiet = false;
   model_choice models;
 };
@@ -467,7 +468,8 @@ int run(const serve_args& a) {
     throw usage_error("--beam: must be at least 1");
   signal_stopper stopper;  // first, so that every thread started below inherits the mask
   auto parts = load_pipeline_components(a.models);
-  service s{parts, pipeline::pipeline(parts, {.decode = {.beam = a.beam}}),
+  service s{parts,
+            pipeline::pipeline(parts, {.decode = {.beam = a.beam, .clause_margin = a.clause_margin}}),
             map_store(*parts, a.maps)};
 
   httplib::Server svr;
@@ -526,6 +528,10 @@ command add_serve(CLI::App& root) {
   c.app->add_option("--beam", a->beam, "beam size of the lifted translator (1: greedy)")
       ->capture_default_str()
       ->check(CLI::Range(1, 64));
+  c.app->add_option("--clause-margin", a->clause_margin,
+                    "as `translate --clause-margin` (0: read every command whole)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 100.0));
   c.app->add_flag("--quiet", a->quiet, "do not log requests on stderr");
   add_model_options(c.app, a->models);
   c.app->footer([] {
