@@ -56,15 +56,15 @@ void BM_LiftedLoad(benchmark::State& state) {
 }
 BENCHMARK(BM_LiftedLoad)->Unit(benchmark::kMillisecond);
 
-void BM_LiftedOneCommand(benchmark::State& state) {
-  auto t = nlp::load_lifted_translator(model_path);
-  auto cmds = commands();
-  const nlp::decode_options opt{.beam = static_cast<int>(state.range(0))};
+// One command per iteration, taking every `stride`-th (mod size); p50 / p99 as counters.
+void time_each_command(benchmark::State& state, const nlp::lifted_translator& t,
+                       const std::vector<std::string>& cmds, const nlp::decode_options& opt,
+                       std::size_t stride) {
   std::vector<double> us;
   std::size_t i = 0;
   for (auto _ : state) {
     auto t0 = std::chrono::steady_clock::now();
-    auto r = t.translate(cmds[i++ % cmds.size()], opt);
+    auto r = t.translate(cmds[(i++ * stride) % cmds.size()], opt);
     benchmark::DoNotOptimize(r);
     us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
   }
@@ -72,26 +72,20 @@ void BM_LiftedOneCommand(benchmark::State& state) {
   state.counters["p50_us"] = us[us.size() / 2];
   state.counters["p99_us"] = us[std::min(us.size() - 1, us.size() * 99 / 100)];
 }
+
+void BM_LiftedOneCommand(benchmark::State& state) {
+  const auto t = nlp::load_lifted_translator(model_path);
+  time_each_command(state, t, commands(), {.beam = static_cast<int>(state.range(0))}, 1);
+}
 BENCHMARK(BM_LiftedOneCommand)->Arg(1)->Arg(4)->Unit(benchmark::kMicrosecond)->MinTime(3.0);
 
 // Beam 4; arg 1: the default clause margin (clause by clause where there are clauses), 0: whole.
+// A prime stride, so that a short run still samples every pattern (the rows are by pattern).
 void BM_LiftedOneTypedCommand(benchmark::State& state) {
-  auto t = nlp::load_lifted_translator(model_path);
-  auto cmds = typed_commands();
+  const auto t = nlp::load_lifted_translator(model_path);
   nlp::decode_options opt;
   if (state.range(0) == 0) opt.clause_margin = 0;
-  std::vector<double> us;
-  std::size_t i = 0;
-  for (auto _ : state) {
-    auto t0 = std::chrono::steady_clock::now();
-    // a prime stride, so that a short run still samples every pattern (the rows are by pattern)
-    auto r = t.translate(cmds[(i++ * 7919) % cmds.size()], opt);
-    benchmark::DoNotOptimize(r);
-    us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
-  }
-  std::sort(us.begin(), us.end());
-  state.counters["p50_us"] = us[us.size() / 2];
-  state.counters["p99_us"] = us[std::min(us.size() - 1, us.size() * 99 / 100)];
+  time_each_command(state, t, typed_commands(), opt, 7919);
 }
 BENCHMARK(BM_LiftedOneTypedCommand)->Arg(1)->Arg(0)->Unit(benchmark::kMicrosecond)->MinTime(3.0);
 

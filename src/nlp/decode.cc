@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 #include "lang2ltl/nlp/program.hh"
 
@@ -58,6 +59,38 @@ void next_log_probs(std::span<const ensemble_member> members,
 
 }  // namespace
 
+namespace {
+
+// The search's start: the members checked, the program vocabulary size, the empty hypothesis
+// and every member's encoded source. `who` names the caller in errors.
+struct search_start {
+  int vocab_out;
+  hypothesis start;
+  std::vector<model::encoded_source> sources;
+};
+
+search_start start_search(std::span<const ensemble_member> members, int n_slots, int n_counts,
+                          const decode_options& o, const std::string& who) {
+  if (members.empty()) throw std::invalid_argument(who + ": no network");
+  const int V = members[0].net->config().vocab_out;
+  for (const auto& m : members) {
+    if (m.source.empty()) throw std::invalid_argument(who + ": empty source");
+    if (m.net->config().vocab_out != V)
+      throw std::invalid_argument(who + ": members differ in program vocabulary");
+  }
+  search_start s{V,
+                 {std::vector<model::decoder_state>(members.size()),
+                  program_grammar(n_slots, n_counts, o.max_length, o.cover_slots), {}, 0,
+                  program_bos},
+                 {}};
+  s.sources.reserve(members.size());
+  for (std::size_t m = 0; m < members.size(); ++m)
+    s.sources.push_back(members[m].net->encode(members[m].source, s.start.states[m]));
+  return s;
+}
+
+}  // namespace
+
 decoded_program decode_program(const model::seq2seq& net, std::span<const std::int32_t> source,
                                int n_slots, int n_counts, const decode_options& o) {
   const ensemble_member one{&net, source};
@@ -71,22 +104,9 @@ decoded_program decode_program(std::span<const ensemble_member> members, int n_s
 
 std::vector<decoded_program> decode_programs(std::span<const ensemble_member> members,
                                              int n_slots, int n_counts, const decode_options& o) {
-  if (members.empty()) throw std::invalid_argument("decode_program: no network");
   if (o.max_length < 2) throw std::invalid_argument("decode_program: max_length < 2");
-  const int V = members[0].net->config().vocab_out;
-  for (const auto& m : members) {
-    if (m.source.empty()) throw std::invalid_argument("decode_program: empty source");
-    if (m.net->config().vocab_out != V)
-      throw std::invalid_argument("decode_program: members differ in program vocabulary");
-  }
+  auto [V, start, srcs] = start_search(members, n_slots, n_counts, o, "decode_program");
   std::vector<float> logits(static_cast<std::size_t>(V)), scratch(static_cast<std::size_t>(V));
-  hypothesis start{std::vector<model::decoder_state>(members.size()),
-                   program_grammar(n_slots, n_counts, o.max_length, o.cover_slots), {}, 0,
-                   program_bos};
-  std::vector<model::encoded_source> srcs;
-  srcs.reserve(members.size());
-  for (std::size_t m = 0; m < members.size(); ++m)
-    srcs.push_back(members[m].net->encode(members[m].source, start.states[m]));
 
   if (o.beam <= 1) {
     hypothesis& h = start;
@@ -154,21 +174,8 @@ std::vector<decoded_program> decode_programs(std::span<const ensemble_member> me
 
 float score_program(std::span<const ensemble_member> members, int n_slots, int n_counts,
                     std::span<const std::int32_t> program, const decode_options& o) {
-  if (members.empty()) throw std::invalid_argument("score_program: no network");
-  const int V = members[0].net->config().vocab_out;
-  for (const auto& m : members) {
-    if (m.source.empty()) throw std::invalid_argument("score_program: empty source");
-    if (m.net->config().vocab_out != V)
-      throw std::invalid_argument("score_program: members differ in program vocabulary");
-  }
+  auto [V, h, srcs] = start_search(members, n_slots, n_counts, o, "score_program");
   std::vector<float> logits(static_cast<std::size_t>(V)), scratch(static_cast<std::size_t>(V));
-  hypothesis h{std::vector<model::decoder_state>(members.size()),
-               program_grammar(n_slots, n_counts, o.max_length, o.cover_slots), {}, 0,
-               program_bos};
-  std::vector<model::encoded_source> srcs;
-  srcs.reserve(members.size());
-  for (std::size_t m = 0; m < members.size(); ++m)
-    srcs.push_back(members[m].net->encode(members[m].source, h.states[m]));
   const float none = -std::numeric_limits<float>::infinity();
   for (std::size_t i = 0; i <= program.size(); ++i) {
     const std::int32_t tok = i < program.size() ? program[i] : program_eos;
