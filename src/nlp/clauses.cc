@@ -2,7 +2,6 @@
 #include "lang2ltl/nlp/clauses.hh"
 
 #include <algorithm>
-#include <array>
 #include <cstddef>
 #include <string>
 
@@ -49,22 +48,19 @@ bool one_of(const std::string& w, std::initializer_list<std::string_view> set) {
   return std::find(set.begin(), set.end(), w) != set.end();
 }
 
-// Words that join two clauses ("and", "in addition"): how many start at `i`, 0 if none.
-std::size_t connective_at(const std::vector<word>& ws, std::size_t i) {
-  if (i >= ws.size()) return 0;
-  if (one_of(ws[i].text, {"and", "but", "also", "plus", "besides", "additionally", "moreover",
-                          "furthermore"}))
-    return 1;
-  if (ws[i].text == "in" && i + 1 < ws.size() && ws[i + 1].text == "addition") return 2;
-  return 0;
-}
-
-// Connectives that mark a clause boundary on their own, without punctuation before them.
+// Connectives that mark a clause boundary on their own, without punctuation before them: how
+// many words of one start at `i`, 0 if none.
 std::size_t strong_connective_at(const std::vector<word>& ws, std::size_t i) {
   if (i >= ws.size()) return 0;
   if (one_of(ws[i].text, {"additionally", "moreover", "furthermore"})) return 1;
   if (ws[i].text == "in" && i + 1 < ws.size() && ws[i + 1].text == "addition") return 2;
   return 0;
+}
+
+// Words that join two clauses ("and", "in addition"): how many start at `i`, 0 if none.
+std::size_t connective_at(const std::vector<word>& ws, std::size_t i) {
+  if (auto n = strong_connective_at(ws, i); n > 0) return n;
+  return i < ws.size() && one_of(ws[i].text, {"and", "but", "also", "plus", "besides"}) ? 1 : 0;
 }
 
 // The first word after the run of connectives (and commas between them) that starts at `i`,

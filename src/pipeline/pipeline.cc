@@ -24,6 +24,13 @@ namespace lang2ltl::pipeline {
 
 namespace {
 
+// A log-probability difference as the warnings write it: two decimals.
+std::string nats(float x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f", static_cast<double>(x));
+  return buf;
+}
+
 /// The longest command accepted (bytes): far above any real instruction, low enough that a
 /// pasted file is refused instead of being tagged.
 constexpr std::size_t max_command_bytes = 4096;
@@ -287,10 +294,9 @@ translation pipeline::translate(std::string_view command, const prepared_map* ma
   t.explanation = explain(*t.formula, eo);
   if (!t.lifted.clauses.empty()) {
     if (auto whole = ltl::parse_lbt(t.lifted.sentence_ltl); whole.ok()) {
-      char nats[32];
-      std::snprintf(nats, sizeof nats, "%.2f", static_cast<double>(t.lifted.sentence_margin));
       t.warnings.push_back("read clause by clause; read as one sentence, the command would mean: " +
-                           explain(ltl::substitute(whole.value, by_letter), eo) + " (" + nats +
+                           explain(ltl::substitute(whole.value, by_letter), eo) + " (" +
+                           nats(t.lifted.sentence_margin) +
                            " nats more likely to the sentence model); confirm before acting");
     }
   }
@@ -316,10 +322,8 @@ translation pipeline::translate(std::string_view command, const prepared_map* ma
       continue;
     }
     t.other_reading = translation::reading{other, explain(other, eo), margin};
-    char nats[32];
-    std::snprintf(nats, sizeof nats, "%.2f", static_cast<double>(margin));
     t.warnings.push_back("the command may also mean: " + t.other_reading->explanation + " (" +
-                         nats + " nats less likely); confirm before acting");
+                         nats(margin) + " nats less likely); confirm before acting");
     break;
   }
   return t;
