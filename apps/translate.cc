@@ -252,7 +252,8 @@ command add_translate(CLI::App& root) {
   c.app->add_option("--clause-margin", a->clause_margin,
                     "also read a command of several clauses clause by clause, and take that "
                     "reading when the sentence model gives it at most this many nats less than "
-                    "its best (a warning says so; 0: read every command whole)")
+                    "its best; parts joined by \"in addition\", \"moreover\", ... are always "
+                    "conjoined (a warning says so; 0: read every command whole)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 100.0));
   c.app->add_flag("--json", a->json, "one JSON object per command (DESIGN §4 fields)");

@@ -53,7 +53,9 @@ bool one_of(const std::string& w, std::initializer_list<std::string_view> set) {
 std::size_t strong_connective_at(const std::vector<word>& ws, std::size_t i) {
   if (i >= ws.size()) return 0;
   if (one_of(ws[i].text, {"additionally", "moreover", "furthermore"})) return 1;
-  if (ws[i].text == "in" && i + 1 < ws.size() && ws[i + 1].text == "addition") return 2;
+  if (ws[i].text == "in" && i + 1 < ws.size() && ws[i + 1].text == "addition" &&
+      !(i + 2 < ws.size() && ws[i + 2].text == "to"))
+    return 2;
   return 0;
 }
 
@@ -63,21 +65,28 @@ std::size_t connective_at(const std::vector<word>& ws, std::size_t i) {
   return i < ws.size() && one_of(ws[i].text, {"and", "but", "also", "plus", "besides"}) ? 1 : 0;
 }
 
-// The first word after the run of connectives (and commas between them) that starts at `i`,
-// and whether the run held a connective.
-std::pair<std::size_t, bool> skip_connectives(const std::vector<word>& ws, std::size_t i) {
-  bool any = false;
+// A run of connectives (and commas between them).
+struct connective_run {
+  std::size_t next = 0;  // the first word after it
+  bool any = false;      // it holds a connective
+  bool strong = false;   // it holds a strong one
+};
+
+connective_run skip_connectives(const std::vector<word>& ws, std::size_t i) {
+  connective_run run;
   while (i < ws.size()) {
     if (auto n = connective_at(ws, i); n > 0) {
+      run.strong = run.strong || strong_connective_at(ws, i) > 0;
       i += n;
-      any = true;
-    } else if (any && ws[i].text == ",") {
+      run.any = true;
+    } else if (run.any && ws[i].text == ",") {
       ++i;
     } else {
       break;
     }
   }
-  return {i, any};
+  run.next = i;
+  return run;
 }
 
 bool continues_a_sequence(const std::string& w) {
@@ -99,17 +108,22 @@ std::vector<clause_split> clause_splits(std::string_view command) {
   std::vector<clause_split> out;
   // A boundary: the left part is ws[0, left_end), the connective run starts at `run`.
   auto add = [&](std::size_t left_end, std::size_t run, bool needs_connective) {
-    auto [first, any] = skip_connectives(ws, run);
-    if (needs_connective && !any) return;
+    const auto connectives = skip_connectives(ws, run);
+    const auto first = connectives.next;
+    if (needs_connective && !connectives.any) return;
     if (first >= ws.size() || ws[first].punct() || continues_a_sequence(ws[first].text)) return;
     if (!has_word(ws, 0, left_end) || !has_word(ws, first, ws.size())) return;
     std::size_t last = left_end;  // the left part ends at its last word
     while (last > 0 && ws[last - 1].punct()) --last;
-    clause_split s{command.substr(0, ws[last - 1].end), command.substr(ws[first].begin)};
-    const bool seen = std::any_of(out.begin(), out.end(), [&](const clause_split& o) {
+    clause_split s{command.substr(0, ws[last - 1].end), command.substr(ws[first].begin),
+                   connectives.strong};
+    const auto seen = std::find_if(out.begin(), out.end(), [&](const clause_split& o) {
       return o.left == s.left && o.right == s.right;
     });
-    if (!seen) out.push_back(s);
+    if (seen == out.end())
+      out.push_back(s);
+    else
+      seen->strong = seen->strong || s.strong;
   };
   for (std::size_t i = 0; i < ws.size(); ++i) {
     if (ws[i].text == ";" || ws[i].text == ".") {
@@ -127,11 +141,12 @@ std::vector<clause_split> clause_splits(std::string_view command) {
   return out;
 }
 
-std::vector<std::string_view> split_clauses(std::string_view command) {
+std::vector<std::string_view> split_clauses(std::string_view command, clause_boundaries which) {
   // [begin, end) byte ranges of the parts
   std::vector<std::pair<std::size_t, std::size_t>> parts;
   std::size_t begin = 0;
   for (const auto& s : clause_splits(command)) {
+    if (which == clause_boundaries::strong && !s.strong) continue;
     const auto end = static_cast<std::size_t>(s.left.data() + s.left.size() - command.data());
     if (end <= begin) continue;
     parts.emplace_back(begin, end);

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cctype>
+#include <functional>
 #include <mutex>
 #include <sstream>
 #include <thread>
@@ -142,31 +143,55 @@ bool renumber(const std::vector<std::string>& program, const tokenized_command& 
 
 }  // namespace
 
-std::optional<lifted_translation> lifted_translator::read_by_clauses(
-    std::string_view command, const tokenized_command& cmd, const lifted_translation& whole,
-    const decode_options& options) const {
-  const auto parts = split_clauses(command);
-  if (parts.size() < 2) return std::nullopt;
+std::optional<lifted_translation> lifted_translator::conjoin(
+    std::span<const std::string_view> parts, const tokenized_command& cmd,
+    const std::function<lifted_translation(std::string_view, const tokenized_command&)>& read)
+    const {
   lifted_translation c;
   // a left-nested conjunction: & & p1 p2 p3
   c.program.assign(parts.size() - 1, "&");
-  std::size_t counts = 0;  // the count tokens of the clauses before
+  std::size_t counts = 0;  // the count tokens of the parts before
   for (const auto part : parts) {
     const auto clause = tokenize_lifted(part);
-    const auto t = translate_whole(clause, options);
+    const auto t = read(part, clause);
     if (!renumber(t.program, clause, cmd, counts, c.program)) return std::nullopt;
     counts += clause.counts.size();
     c.log_prob += t.log_prob;
-    c.clauses.emplace_back(part);
+    if (t.clauses.empty())
+      c.clauses.emplace_back(part);
+    else
+      c.clauses.insert(c.clauses.end(), t.clauses.begin(), t.clauses.end());
   }
   if (counts != cmd.counts.size()) return std::nullopt;  // a count past the 8th: keep whole
   auto f = expand_program(c.program, cmd);
   if (!f.ok()) throw error(error::kind::internal, "clause program does not expand: " + f.message());
-  if (f.value == whole.ltl) return std::nullopt;
-  c.sentence_margin = whole.log_prob - score(cmd, c.program, options);
-  if (!(c.sentence_margin <= options.clause_margin)) return std::nullopt;
   c.ltl = std::move(f.value);
-  c.sentence_ltl = whole.ltl;
+  return c;
+}
+
+std::optional<lifted_translation> lifted_translator::read_by_clauses(
+    std::string_view command, const tokenized_command& cmd, const lifted_translation& whole,
+    const decode_options& options) const {
+  std::optional<lifted_translation> c;
+  bool checked = true;  // whether the reading must be nearly as likely to the sentence model
+  if (const auto parts = split_clauses(command, clause_boundaries::strong); parts.size() > 1) {
+    // "A , and in addition B": A and B are read each on its own (clause by clause in turn if
+    // that is how they read best) and conjoined, whatever the sentence model thinks of it.
+    c = conjoin(parts, cmd, [&](std::string_view part, const tokenized_command& clause) {
+      auto t = translate_whole(clause, options);
+      if (auto by_clauses = read_by_clauses(part, clause, t, options)) return std::move(*by_clauses);
+      return t;
+    });
+    checked = false;
+  } else if (const auto clauses = split_clauses(command); clauses.size() > 1) {
+    c = conjoin(clauses, cmd, [&](std::string_view, const tokenized_command& clause) {
+      return translate_whole(clause, options);
+    });
+  }
+  if (!c || c->ltl == whole.ltl) return std::nullopt;
+  c->sentence_margin = whole.log_prob - score(cmd, c->program, options);
+  if (checked && !(c->sentence_margin <= options.clause_margin)) return std::nullopt;
+  c->sentence_ltl = whole.ltl;
   return c;
 }
 

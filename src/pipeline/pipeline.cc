@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <mutex>
@@ -294,10 +295,14 @@ translation pipeline::translate(std::string_view command, const prepared_map* ma
   t.explanation = explain(*t.formula, eo);
   if (!t.lifted.clauses.empty()) {
     if (auto whole = ltl::parse_lbt(t.lifted.sentence_ltl); whole.ok()) {
+      const float m = t.lifted.sentence_margin;
+      const std::string likelihood =
+          m > 0 && std::isfinite(m) ? nats(m) + " nats more likely to the sentence model"
+          : m > 0                   ? "the sentence model cannot read it clause by clause"
+                                    : "its search had missed the clause reading";
       t.warnings.push_back("read clause by clause; read as one sentence, the command would mean: " +
                            explain(ltl::substitute(whole.value, by_letter), eo) + " (" +
-                           nats(t.lifted.sentence_margin) +
-                           " nats more likely to the sentence model); confirm before acting");
+                           likelihood + "); confirm before acting");
     }
   }
 

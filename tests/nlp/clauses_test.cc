@@ -34,6 +34,26 @@ TEST(ClauseSplits, InAdditionWithOrWithoutPunctuation) {
   EXPECT_EQ(splits("go to a. Additionally never go to b"), (pairs{{"go to a", "never go to b"}}));
 }
 
+TEST(ClauseSplits, InAdditionToIsAPreposition) {
+  EXPECT_TRUE(splits("visit b in addition to a").empty());
+  EXPECT_TRUE(splits("in addition to a , visit b").empty());
+  EXPECT_EQ(splits("visit b , and in addition to a , visit c"),
+            (pairs{{"visit b", "in addition to a , visit c"}}));
+}
+
+TEST(ClauseSplits, StrongConnectivesAreMarked) {
+  auto strong = [](std::string_view command) {
+    std::vector<bool> out;
+    for (const auto& s : clause_splits(command)) out.push_back(s.strong);
+    return out;
+  };
+  EXPECT_EQ(strong("go to a, but never go to b, and in addition visit c"),
+            (std::vector<bool>{false, true}));
+  EXPECT_EQ(strong("go to a moreover go to b"), (std::vector<bool>{true}));
+  EXPECT_EQ(strong("go to a. Furthermore, go to b; go to c"), (std::vector<bool>{true, false}));
+  EXPECT_EQ(strong("go to a ; and additionally go to b"), (std::vector<bool>{true}));
+}
+
 TEST(ClauseSplits, SemicolonsAndFullStops) {
   EXPECT_EQ(splits("go to a; never go to b."), (pairs{{"go to a", "never go to b."}}));
 }
@@ -62,6 +82,19 @@ TEST(SplitClauses, EveryBoundaryCuts) {
             (strings{"go to a", "never go to b", "visit c"}));
   EXPECT_EQ(parts("go to a then b"), (strings{"go to a then b"}));
   EXPECT_EQ(parts(""), (strings{""}));
+}
+
+TEST(SplitClauses, StrongBoundariesOnly) {
+  const auto strong = [](std::string_view command) {
+    strings out;
+    for (auto p : split_clauses(command, clause_boundaries::strong)) out.emplace_back(p);
+    return out;
+  };
+  EXPECT_EQ(strong("go to a, but never go to b, and in addition visit c"),
+            (strings{"go to a, but never go to b", "visit c"}));
+  EXPECT_EQ(strong("go to a; never go to b"), (strings{"go to a; never go to b"}));
+  EXPECT_EQ(strong("visit a twice, and moreover at most three times"),
+            (strings{"visit a twice, and moreover at most three times"}));
 }
 
 TEST(SplitClauses, APartWithoutAPlaceStaysJoined) {

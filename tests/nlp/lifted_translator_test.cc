@@ -89,6 +89,24 @@ TEST(LiftedTranslator, ClauseProgramsAreRenumbered) {
                        pattern("future_avoidance", {"b", "a"}));
 }
 
+// "in addition" only ever adds a command: the parts around it are conjoined although the
+// sentence model (which reads this sentence as an ordered visit and h) puts that 10 nats below
+// its best. The parts are read as they read best, here the first one whole.
+TEST(LiftedTranslator, AStrongConnectiveAlwaysConjoins) {
+  const std::string cmd = "go to a , but never go to b , and in addition visit h";
+  const auto whole = shipped().translate(cmd, {.clause_margin = 0});
+  const auto t = shipped().translate(cmd);
+  EXPECT_EQ(t.ltl, "& & " + pattern("visit", {"a"}) + " " + pattern("global_avoidance", {"b"}) +
+                       " " + pattern("visit", {"h"}));
+  EXPECT_NE(whole.ltl, t.ltl);
+  EXPECT_EQ(t.clauses, (std::vector<std::string>{"go to a , but never go to b", "visit h"}));
+  EXPECT_EQ(t.sentence_ltl, whole.ltl);
+  EXPECT_GT(t.sentence_margin, decode_options{}.clause_margin);
+  EXPECT_EQ(expand_program(t.program, tokenize_lifted(cmd)).value, t.ltl);
+  // "in addition to" is a preposition: one clause
+  EXPECT_TRUE(shipped().translate("visit b in addition to a").clauses.empty());
+}
+
 // A list is one clause, and a reading the sentence model finds far less likely than its own is
 // not taken: "you can go to a" permits, the clause alone would demand.
 TEST(LiftedTranslator, ASentenceReadWholeStaysWhole) {

@@ -23,8 +23,10 @@ struct decode_options {
   /// is also read clause by clause, and the clauses' conjunction is taken instead of the
   /// sentence's best reading when the sentence model gives it at most this many nats less
   /// (`lifted_translation::clauses`). The beam can lose such a reading early (its first token,
-  /// the conjunction, scores low) although the whole program scores close to the best. 0: read
-  /// every command whole. docs/training.md, "Reading clause by clause", has how 1 was chosen.
+  /// the conjunction, scores low) although the whole program scores close to the best. Parts
+  /// joined by a strong connective ("in addition", "moreover") are conjoined whatever the
+  /// margin. 0: read every command whole. docs/training.md, "Reading clause by clause", has how
+  /// 1 was chosen.
   float clause_margin = 1.0f;
 };
 

@@ -6,6 +6,7 @@
 /// constrained decoding + program expansion. Entry points: `load_lifted_translator`, then
 /// `translate` / `translate_lifted` / `translate_batch`. Immutable and thread-safe once built.
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <span>
@@ -37,11 +38,13 @@ struct lifted_translation {
   /// greedy decoding. `log_prob - alternatives[0].log_prob` is the margin over the next formula
   /// text (the pipeline's `other_reading` skips texts of the same language).
   std::vector<lifted_alternative> alternatives;
-  /// Read clause by clause (`decode_options::clause_margin`): the clauses, as they stand in the
-  /// command, whose readings `ltl` conjoins; empty when the command was read whole. Then
-  /// `log_prob` is the sum of the clauses' log-probabilities, `alternatives` is empty (the
-  /// beam's other readings were of the whole sentence), `sentence_ltl` is the sentence's best
-  /// reading, and `sentence_margin` how many nats less the sentence model gives `ltl`'s program.
+  /// Read clause by clause (nlp/clauses.hh, `decode_options::clause_margin`): the clauses, as
+  /// they stand in the command, whose readings `ltl` conjoins; empty when the command was read
+  /// whole. Then `log_prob` is the sum of the clauses' log-probabilities, `alternatives` is
+  /// empty (the beam's other readings were of the whole sentence), `sentence_ltl` is the
+  /// sentence's best reading, and `sentence_margin` how many nats less the sentence model gives
+  /// `ltl`'s program (at most the margin unless a strong connective joins the clauses; negative
+  /// when the search had missed it; +infinity when the sentence's grammar does not allow it).
   std::vector<std::string> clauses;
   std::string sentence_ltl;
   float sentence_margin = 0;
@@ -95,12 +98,19 @@ class lifted_translator {
               const decode_options& options) const;
   lifted_translation translate_whole(const tokenized_command& cmd,
                                      const decode_options& options) const;
-  /// The command read clause by clause, when that reading differs from `whole` and the sentence
-  /// model puts it within `options.clause_margin` nats of `whole`.
+  /// The command read clause by clause, when that reading differs from `whole` and either its
+  /// parts are joined by a strong connective ("in addition") or the sentence model puts it
+  /// within `options.clause_margin` nats of `whole`.
   std::optional<lifted_translation> read_by_clauses(std::string_view command,
                                                     const tokenized_command& cmd,
                                                     const lifted_translation& whole,
                                                     const decode_options& options) const;
+  /// The conjunction of `parts` (of the command `cmd`), each read by `read`, in `cmd`'s slot
+  /// and count numbering; nullopt when a part's numbering does not carry over.
+  std::optional<lifted_translation> conjoin(
+      std::span<const std::string_view> parts, const tokenized_command& cmd,
+      const std::function<lifted_translation(std::string_view, const tokenized_command&)>& read)
+      const;
   std::vector<member> members_;
 };
 
