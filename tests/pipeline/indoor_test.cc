@@ -270,11 +270,9 @@ TEST(IndoorCommands, EveryCommandTranslatesAndPlans) {
   }
   ::testing::Test::RecordProperty("indoor_passed", pass);
   ::testing::Test::RecordProperty("indoor_total", total);
-  // Issue 5 asks for every command to pass; the lifted translator does not get there yet (the
-  // failures above name it: lab-15, which the sentence model misreads and whose clause reading
-  // it puts 10 nats below its best). This floor, the count the shipped models reach, guards
-  // against regressions: raise it whenever the models improve, to `total` in the end.
-  constexpr int floor = 73;
+  // Issue 5 asks for every command to pass, and the shipped models do: the floor is the total.
+  // When commands are added, a failing one lowers it only with its cause written here.
+  constexpr int floor = 84;
   EXPECT_GE(pass, floor) << "indoor fixture: " << pass << " / " << total << " pass";
 }
 
