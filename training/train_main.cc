@@ -73,6 +73,21 @@ int score(const std::string& data_dir, const std::string& model, const std::stri
 }
 
 
+using verdict_cache = std::map<std::pair<std::string, std::string>, bool>;
+
+// Whether two LBT formulas have the same language (false when one does not parse), cached.
+bool equivalent(lang2ltl::automata::language_checker& checker, verdict_cache& verdicts,
+                const std::string& a, const std::string& b) {
+  if (a == b) return true;
+  const auto key = std::make_pair(a, b);
+  if (auto v = verdicts.find(key); v != verdicts.end()) return v->second;
+  auto f = lang2ltl::ltl::parse_lbt(a), g = lang2ltl::ltl::parse_lbt(b);
+  const bool same = f.ok() && g.ok() && checker.are_equivalent(f.value, g.value);
+  verdicts.emplace(key, same);
+  if (checker.cache_size() > 20000) checker.clear_cache();
+  return same;
+}
+
 // Equivalence accuracy of models on splits' test rows, as `lang2ltl eval lifted` scores them
 // (semantic equivalence to the gold formula; a prediction that does not parse is a syntax
 // error), by pattern and number of propositions, beside the paper model on the same rows.
@@ -81,7 +96,7 @@ int eval_splits(const std::string& data_dir, const std::string& model_pattern,
                 const std::vector<std::string>& splits, const lang2ltl::nlp::decode_options& decoding) {
   using namespace lang2ltl;
   automata::language_checker checker;
-  std::map<std::pair<std::string, std::string>, bool> verdicts;
+  verdict_cache verdicts;
   struct tally { long ok = 0, paper = 0, n = 0; };
   std::map<std::string, tally> by_pattern, by_nprops;
   tally all;
@@ -93,11 +108,33 @@ int eval_splits(const std::string& data_dir, const std::string& model_pattern,
     const auto rows = test_rows(data_dir, split);
     auto tr = nlp::load_lifted_translator(model);
     std::unordered_map<std::string, std::string> memo;
+    std::unordered_map<std::string, nlp::lifted_translation> readings;  // L2L_BEAM_STATS only
     tally t;
+    const bool stats = std::getenv("L2L_BEAM_STATS") != nullptr;
+    long in_beam = 0;
     for (const auto& r : rows) {
       auto it = memo.find(r.utterance);
-      if (it == memo.end())
-        it = memo.emplace(r.utterance, tr.translate(r.utterance, decoding).ltl).first;
+      if (it == memo.end()) {
+        auto reading = tr.translate(r.utterance, decoding);
+        it = memo.emplace(r.utterance, reading.ltl).first;
+        if (stats) readings.emplace(r.utterance, std::move(reading));
+      }
+      if (stats) {
+        const auto& reading = readings.at(r.utterance);
+        const auto same = [&](const std::string& a, const std::string& b) {
+          return equivalent(checker, verdicts, a, b);
+        };
+        bool found = same(reading.ltl, r.ltl);
+        for (const auto& a : reading.alternatives) found = found || same(a.ltl, r.ltl);
+        in_beam += found;
+        if (!same(reading.ltl, r.ltl) && std::getenv("L2L_SHOW_BEAM")) {
+          std::cout << "MISS\t" << r.pattern_type << "\t" << r.utterance << "\tgold " << r.ltl
+                    << "\n    " << reading.log_prob << "\t" << reading.ltl << "\n";
+          for (const auto& a : reading.alternatives)
+            std::cout << "  " << (same(a.ltl, r.ltl) ? "* " : "  ") << a.log_prob << "\t" << a.ltl
+                      << "\n";
+        }
+      }
       const auto& pred = it->second;
       bool good;
       auto key = std::make_pair(pred, r.ltl);
@@ -118,6 +155,9 @@ int eval_splits(const std::string& data_dir, const std::string& model_pattern,
       if (!good && std::getenv("L2L_SHOW_ERRORS"))
         std::cout << "WRONG\t" << r.pattern_type << "\t" << r.utterance << "\t" << pred << "\t" << r.ltl << "\n";
     }
+    if (stats)
+      std::printf("%-26s gold among the beam's readings %6.2f %%\n", split.c_str(),
+                  100.0 * in_beam / t.n);
     accs.push_back(100.0 * t.ok / t.n);
     std::printf("%-26s %6ld rows  ours %6.2f %%  paper %6.2f %%  (%s)\n", split.c_str(), t.n,
                 100.0 * t.ok / t.n, 100.0 * t.paper / t.n, model.c_str());
