@@ -40,7 +40,7 @@ l2l_stage(maps core)
 l2l_stage(planning automata maps)
 l2l_stage(model core)
 l2l_stage(data ltl maps)
-l2l_stage(nlp model ltl maps data)
+l2l_stage(nlp model ltl automata maps data)
 l2l_stage(pipeline nlp planning)
 l2l_stage(eval pipeline data)
 

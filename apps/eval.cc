@@ -42,6 +42,7 @@ struct lifted_args {
   bool check = false;
   bool no_charts = false;
   float clause_margin = nlp::decode_options{}.clause_margin;
+  bool likeliest_language = nlp::decode_options{}.likeliest_language;
   std::size_t max_disagreements = 200;
 };
 
@@ -59,10 +60,11 @@ std::string default_data_dir() {
 
 // The shipped lifted translator trained on each split's training set
 // (models/lifted_SPLIT.l2lw), run batched on `threads` threads (added by the nlp/model owner).
-eval::prediction_source lifted_model_source(unsigned threads, float clause_margin) {
+eval::prediction_source lifted_model_source(unsigned threads, float clause_margin,
+                                            bool likeliest_language) {
   eval::prediction_source s;
   s.name = "lang2ltl lifted translator (models/lifted_SPLIT.l2lw)";
-  s.predict = [threads, clause_margin](std::string_view split, std::span<const data::split_row> rows) {
+  s.predict = [threads, clause_margin, likeliest_language](std::string_view split, std::span<const data::split_row> rows) {
     const auto path = project_home() + "/models/lifted_" + std::string(split) + ".l2lw";
     if (!fs::exists(path))
       throw usage_error("eval lifted --source model: no shipped model for split " +
@@ -74,7 +76,8 @@ eval::prediction_source lifted_model_source(unsigned threads, float clause_margi
     for (const auto& r : rows) cmds.push_back(r.utterance);
     std::vector<std::string> out;
     out.reserve(rows.size());
-    const nlp::decode_options opt{.clause_margin = clause_margin};
+    const nlp::decode_options opt{.clause_margin = clause_margin,
+                                  .likeliest_language = likeliest_language};
     for (auto& t : tr.translate_batch(cmds, threads, opt)) out.push_back(std::move(t.ltl));
     return out;
   };
@@ -198,7 +201,7 @@ int run_lifted(const lifted_args& a, const std::string& command_line) {
       a.threads ? a.threads : std::max(1u, std::thread::hardware_concurrency());
   eval::scorer scorer({.threads = threads});
   const eval::prediction_source source =
-      a.source == "model" ? lifted_model_source(threads, a.clause_margin) : eval::paper_replay_source();
+      a.source == "model" ? lifted_model_source(threads, a.clause_margin, a.likeliest_language) : eval::paper_replay_source();
   progress_bar bar(a.no_progress ? false : (a.progress || ::isatty(2)));
 
   eval::lifted_report report;
@@ -349,6 +352,7 @@ command add_eval(CLI::App& root) {
                      "--source model: as `translate --clause-margin` (0: read every command whole)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 100.0));
+  add_likeliest_option(lifted, la->likeliest_language);
   lifted->add_option("--max-disagreements", la->max_disagreements,
                      "how many disagreeing rows to list per split (default 200)");
 

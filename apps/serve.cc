@@ -53,6 +53,7 @@ struct serve_args {
   unsigned threads = 0;
   int beam = nlp::decode_options{}.beam;
   float clause_margin = nlp::decode_options{}.clause_margin;
+  bool likeliest_language = nlp::decode_options{}.likeliest_language;
   bool quiet = false;
   model_choice models;
 };
@@ -469,7 +470,9 @@ int run(const serve_args& a) {
   signal_stopper stopper;  // first, so that every thread started below inherits the mask
   auto parts = load_pipeline_components(a.models);
   service s{parts,
-            pipeline::pipeline(parts, {.decode = {.beam = a.beam, .clause_margin = a.clause_margin}}),
+            pipeline::pipeline(parts, {.decode = {.beam = a.beam,
+                                                   .clause_margin = a.clause_margin,
+                                                   .likeliest_language = a.likeliest_language}}),
             map_store(*parts, a.maps)};
 
   httplib::Server svr;
@@ -532,6 +535,7 @@ command add_serve(CLI::App& root) {
                     "as `translate --clause-margin` (0: read every command whole)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 100.0));
+  add_likeliest_option(c.app, a->likeliest_language);
   c.app->add_flag("--quiet", a->quiet, "do not log requests on stderr");
   add_model_options(c.app, a->models);
   c.app->footer([] {

@@ -30,6 +30,7 @@ struct translate_args {
   float unsure_margin = pipeline::pipeline_options{}.unsure_margin;
   bool json = false;
   float clause_margin = nlp::decode_options{}.clause_margin;
+  bool likeliest_language = nlp::decode_options{}.likeliest_language;
 };
 
 std::vector<std::string> read_lines(const std::string& path) {
@@ -45,7 +46,8 @@ std::vector<std::string> read_lines(const std::string& path) {
 int run_lifted(const translate_args& a) {
   if (!a.map.empty()) throw usage_error("translate: --lifted takes no --map");
   auto tr = nlp::load_lifted_translator(lifted_model_path(a.models));
-  nlp::decode_options opt{.beam = a.beam, .clause_margin = a.clause_margin};
+  nlp::decode_options opt{.beam = a.beam, .clause_margin = a.clause_margin,
+                          .likeliest_language = a.likeliest_language};
   auto print = [&](const std::string& cmd, const nlp::lifted_translation& t) {
     if (a.json) {
       auto alternatives = nlohmann::json::array();
@@ -202,7 +204,9 @@ int run_batch(const translate_args& a, const pipeline::pipeline& pl, map_cache& 
 int run_pipeline(const translate_args& a) {
   if (a.beam < 1) throw usage_error("--beam: must be at least 1");
   auto parts = load_pipeline_components(a.models);
-  pipeline::pipeline pl(parts, {.decode = {.beam = a.beam, .clause_margin = a.clause_margin},
+  pipeline::pipeline pl(parts, {.decode = {.beam = a.beam,
+                                           .clause_margin = a.clause_margin,
+                                           .likeliest_language = a.likeliest_language},
                                 .unsure_margin = a.unsure_margin});
   map_cache maps(*parts);
   if (!a.batch.empty()) {
@@ -256,6 +260,7 @@ command add_translate(CLI::App& root) {
                     "conjoined (a warning says so; 0: read every command whole)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 100.0));
+  add_likeliest_option(c.app, a->likeliest_language);
   c.app->add_flag("--json", a->json, "one JSON object per command (DESIGN §4 fields)");
   c.app->add_option("command", a->command, "the command");
   c.app->footer([] {

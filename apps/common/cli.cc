@@ -44,4 +44,15 @@ std::string project_home() {
   return L2L_SOURCE_DIR;
 }
 
+void add_likeliest_option(CLI::App* app, bool& likeliest_language) {
+  app->add_option_function<std::string>(
+         "--likeliest",
+         [&likeliest_language](const std::string& v) { likeliest_language = v == "language"; },
+         "which reading of the lifted translator's beam to take: the likeliest meaning, its "
+         "programs' probabilities summed (language, the default), or the likeliest single "
+         "program (program)")
+      ->check(CLI::IsMember({"program", "language"}))
+      ->default_str(likeliest_language ? "language" : "program");
+}
+
 }  // namespace lang2ltl::apps

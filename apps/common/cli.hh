@@ -38,6 +38,9 @@ std::string read_file_or_stdin(const std::string& path);
 /// the LANG2LTL_HOME environment variable.
 std::string project_home();
 
+/// Adds `--likeliest program|language` (nlp::decode_options::likeliest_language) to `app`.
+void add_likeliest_option(CLI::App* app, bool& likeliest_language);
+
 /// Each subcommand registers itself on the root app and sets `run` to its body.
 struct command {
   CLI::App* app = nullptr;

@@ -12,6 +12,7 @@
 #include "lang2ltl/core/error.hh"
 #include "lang2ltl/nlp/clauses.hh"
 #include "lang2ltl/nlp/program.hh"
+#include "lang2ltl/nlp/readings.hh"
 
 namespace lang2ltl::nlp {
 
@@ -224,6 +225,17 @@ float lifted_translator::score(const tokenized_command& cmd, const std::vector<s
                        static_cast<int>(cmd.counts.size()), prog, options);
 }
 
+namespace {
+
+// A finished program of the search, expanded.
+struct reading {
+  std::string ltl;
+  std::vector<std::string> program;
+  float log_prob = 0;
+};
+
+}  // namespace
+
 lifted_translation lifted_translator::translate_whole(const tokenized_command& cmd,
                                                       const decode_options& options) const {
   const auto ids = source_ids(cmd);
@@ -231,21 +243,30 @@ lifted_translation lifted_translator::translate_whole(const tokenized_command& c
   const auto found = decode_programs(nets, static_cast<int>(cmd.letters.size()),
                                      static_cast<int>(cmd.counts.size()), options);
   const auto toks = program_tokens();
-  const auto expand = [&](const decoded_program& d, std::vector<std::string>& program) {
-    for (auto id : d.tokens) program.emplace_back(toks[static_cast<std::size_t>(id)]);
-    auto f = expand_program(program, cmd);
+  std::vector<reading> readings;  // best first, as the search finished them
+  for (const auto& d : found) {
+    reading x;
+    for (auto id : d.tokens) x.program.emplace_back(toks[static_cast<std::size_t>(id)]);
+    auto f = expand_program(x.program, cmd);
     if (!f.ok()) throw error(error::kind::internal, "decoded program does not expand: " + f.message());
-    return std::move(f.value);
-  };
+    x.ltl = std::move(f.value);
+    x.log_prob = d.log_prob;
+    readings.push_back(std::move(x));
+  }
+  std::size_t chosen = 0;
+  if (options.likeliest_language) {
+    std::vector<scored_formula> formulas;
+    for (const auto& x : readings) formulas.push_back({x.ltl, x.log_prob});
+    chosen = likeliest_language(formulas);
+  }
   lifted_translation r;
-  r.ltl = expand(found.front(), r.program);
-  r.log_prob = found.front().log_prob;
-  for (std::size_t i = 1; i < found.size(); ++i) {
-    std::vector<std::string> program;
-    std::string ltl = expand(found[i], program);
-    const bool seen = ltl == r.ltl || std::any_of(r.alternatives.begin(), r.alternatives.end(),
-                                                  [&](const auto& a) { return a.ltl == ltl; });
-    if (!seen) r.alternatives.push_back({std::move(ltl), found[i].log_prob});
+  r.ltl = readings[chosen].ltl;
+  r.program = readings[chosen].program;
+  r.log_prob = readings[chosen].log_prob;
+  for (const auto& x : readings) {
+    const bool seen = x.ltl == r.ltl || std::any_of(r.alternatives.begin(), r.alternatives.end(),
+                                                    [&](const auto& a) { return a.ltl == x.ltl; });
+    if (!seen) r.alternatives.push_back({x.ltl, x.log_prob});
   }
   return r;
 }

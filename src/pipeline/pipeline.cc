@@ -327,8 +327,13 @@ translation pipeline::translate(std::string_view command, const prepared_map* ma
       continue;
     }
     t.other_reading = translation::reading{other, explain(other, eo), margin};
+    const std::string likelihood =
+        margin >= 0 ? nats(margin) + " nats less likely"
+                    : "as one program " + nats(-margin) +
+                          " nats more likely, but the reading taken has more probability over "
+                          "all its programs";
     t.warnings.push_back("the command may also mean: " + t.other_reading->explanation + " (" +
-                         nats(margin) + " nats less likely); confirm before acting");
+                         likelihood + "); confirm before acting");
     break;
   }
   return t;

@@ -107,6 +107,23 @@ TEST(LiftedTranslator, AStrongConnectiveAlwaysConjoins) {
   EXPECT_TRUE(shipped().translate("visit b in addition to a").clauses.empty());
 }
 
+// The utt_0.2_2 model's likeliest single program for this test sentence is "never visit any",
+// but it spreads more probability over patrolling programs that list the places in other
+// orders: summed by meaning, patrolling wins.
+TEST(LiftedTranslator, TheLikeliestMeaningSumsItsSpellings) {
+  static const lifted_translator split_model =
+      load_lifted_translator(std::string(L2L_SOURCE_DIR) + "/models/lifted_utt_0.2_2.l2lw");
+  const std::string cmd = "you are not allowed to cease exploring a b c d and h";
+  const auto program = split_model.translate(cmd, {.likeliest_language = false});
+  EXPECT_EQ(program.ltl, pattern("global_avoidance", {"a", "b", "c", "d", "h"}));
+  const auto meaning = split_model.translate(cmd);
+  EXPECT_EQ(meaning.ltl, pattern("patrolling", {"a", "b", "c", "d", "h"}));
+  // the single program that lost is the first other reading, likelier on its own
+  ASSERT_FALSE(meaning.alternatives.empty());
+  EXPECT_EQ(meaning.alternatives.front().ltl, program.ltl);
+  EXPECT_GT(meaning.alternatives.front().log_prob, meaning.log_prob);
+}
+
 // A list is one clause, and a reading the sentence model finds far less likely than its own is
 // not taken: "you can go to a" permits, the clause alone would demand.
 TEST(LiftedTranslator, ASentenceReadWholeStaysWhole) {

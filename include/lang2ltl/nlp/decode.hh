@@ -28,6 +28,11 @@ struct decode_options {
   /// margin. 0: read every command whole. docs/training.md, "Reading clause by clause", has how
   /// 1 was chosen.
   float clause_margin = 1.0f;
+  /// The lifted translator's too: take the reading whose meaning (language) the finished
+  /// programs give the most probability, summed over the programs of that meaning, instead of
+  /// the likeliest single program. Several programs can spell one formula (list orders, a
+  /// conjunction's order), and the model's belief in a meaning is split among them.
+  bool likeliest_language = true;
 };
 
 /// A decoded program (token ids without <s> / </s>) and its log-probability under the model

@@ -36,7 +36,9 @@ struct lifted_translation {
   /// The other programs the beam finished, best first, one per formula text that differs from
   /// `ltl` and from the ones before (a text may still have the same language). Empty with
   /// greedy decoding. `log_prob - alternatives[0].log_prob` is the margin over the next formula
-  /// text (the pipeline's `other_reading` skips texts of the same language).
+  /// text (the pipeline's `other_reading` skips texts of the same language); it is negative
+  /// when `ltl` was taken for its meaning's summed probability (`decode_options::
+  /// likeliest_language`) over a likelier single program of another meaning.
   std::vector<lifted_alternative> alternatives;
   /// Read clause by clause (nlp/clauses.hh, `decode_options::clause_margin`): the clauses, as
   /// they stand in the command, whose readings `ltl` conjoins; empty when the command was read

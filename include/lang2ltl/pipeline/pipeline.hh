@@ -99,8 +99,10 @@ struct translation {
   std::string explanation;            ///< read-back ("" when there is no grounded formula)
   /// Another reading of the command that the lifted translator found almost as likely: its
   /// grounded formula (a language other than `formula`'s), read-back, and how many nats less
-  /// likely it was. Set only when that is under `pipeline_options::unsure_margin`; the
-  /// warnings then say so, so that a person can confirm before the robot moves.
+  /// likely it was (negative when, as one program, it was likelier than the reading taken,
+  /// which won by its programs' summed probability: nlp::decode_options::likeliest_language).
+  /// Set only when that is under `pipeline_options::unsure_margin`; the warnings then say so,
+  /// so that a person can confirm before the robot moves.
   struct reading {
     ltl::formula formula;
     std::string explanation;
