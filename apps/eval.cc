@@ -64,7 +64,8 @@ eval::prediction_source lifted_model_source(unsigned threads, float clause_margi
                                             bool likeliest_language) {
   eval::prediction_source s;
   s.name = "lang2ltl lifted translator (models/lifted_SPLIT.l2lw)";
-  s.predict = [threads, clause_margin, likeliest_language](std::string_view split, std::span<const data::split_row> rows) {
+  s.predict = [threads, clause_margin, likeliest_language](
+                  std::string_view split, std::span<const data::split_row> rows) {
     const auto path = project_home() + "/models/lifted_" + std::string(split) + ".l2lw";
     if (!fs::exists(path))
       throw usage_error("eval lifted --source model: no shipped model for split " +
@@ -201,7 +202,8 @@ int run_lifted(const lifted_args& a, const std::string& command_line) {
       a.threads ? a.threads : std::max(1u, std::thread::hardware_concurrency());
   eval::scorer scorer({.threads = threads});
   const eval::prediction_source source =
-      a.source == "model" ? lifted_model_source(threads, a.clause_margin, a.likeliest_language) : eval::paper_replay_source();
+      a.source == "model" ? lifted_model_source(threads, a.clause_margin, a.likeliest_language)
+                          : eval::paper_replay_source();
   progress_bar bar(a.no_progress ? false : (a.progress || ::isatty(2)));
 
   eval::lifted_report report;

@@ -180,7 +180,8 @@ std::optional<lifted_translation> lifted_translator::read_by_clauses(
     // that is how they read best) and conjoined, whatever the sentence model thinks of it.
     c = conjoin(parts, cmd, [&](std::string_view part, const tokenized_command& clause) {
       auto t = translate_whole(clause, options);
-      if (auto by_clauses = read_by_clauses(part, clause, t, options)) return std::move(*by_clauses);
+      if (auto by_clauses = read_by_clauses(part, clause, t, options))
+        return std::move(*by_clauses);
       return t;
     });
     checked = false;
