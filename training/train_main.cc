@@ -107,45 +107,30 @@ int eval_splits(const std::string& data_dir, const std::string& model_pattern,
     if (auto at = model.find("{split}"); at != std::string::npos) model.replace(at, 7, split);
     const auto rows = test_rows(data_dir, split);
     auto tr = nlp::load_lifted_translator(model);
-    std::unordered_map<std::string, std::string> memo;
-    std::unordered_map<std::string, nlp::lifted_translation> readings;  // L2L_BEAM_STATS only
+    std::unordered_map<std::string, nlp::lifted_translation> memo;
     tally t;
     const bool stats = std::getenv("L2L_BEAM_STATS") != nullptr;
     long in_beam = 0;
     for (const auto& r : rows) {
       auto it = memo.find(r.utterance);
-      if (it == memo.end()) {
-        auto reading = tr.translate(r.utterance, decoding);
-        it = memo.emplace(r.utterance, reading.ltl).first;
-        if (stats) readings.emplace(r.utterance, std::move(reading));
-      }
+      if (it == memo.end())
+        it = memo.emplace(r.utterance, tr.translate(r.utterance, decoding)).first;
+      const auto& reading = it->second;
+      const auto same = [&](const std::string& ltl) {
+        return equivalent(checker, verdicts, ltl, r.ltl);
+      };
+      const bool good = same(reading.ltl);
+      if (!good && !ltl::parse_lbt(reading.ltl).ok()) ++syntax;  // a prediction that does not parse
       if (stats) {
-        const auto& reading = readings.at(r.utterance);
-        const auto same = [&](const std::string& a, const std::string& b) {
-          return equivalent(checker, verdicts, a, b);
-        };
-        bool found = same(reading.ltl, r.ltl);
-        for (const auto& a : reading.alternatives) found = found || same(a.ltl, r.ltl);
+        bool found = good;
+        for (const auto& a : reading.alternatives) found = found || same(a.ltl);
         in_beam += found;
-        if (!same(reading.ltl, r.ltl) && std::getenv("L2L_SHOW_BEAM")) {
+        if (!good && std::getenv("L2L_SHOW_BEAM")) {
           std::cout << "MISS\t" << r.pattern_type << "\t" << r.utterance << "\tgold " << r.ltl
                     << "\n    " << reading.log_prob << "\t" << reading.ltl << "\n";
           for (const auto& a : reading.alternatives)
-            std::cout << "  " << (same(a.ltl, r.ltl) ? "* " : "  ") << a.log_prob << "\t" << a.ltl
-                      << "\n";
+            std::cout << "  " << (same(a.ltl) ? "* " : "  ") << a.log_prob << "\t" << a.ltl << "\n";
         }
-      }
-      const auto& pred = it->second;
-      bool good;
-      auto key = std::make_pair(pred, r.ltl);
-      if (auto v = verdicts.find(key); v != verdicts.end()) {
-        good = v->second;
-      } else {
-        auto f = ltl::parse_lbt(pred), g = ltl::parse_lbt(r.ltl);
-        if (!f.ok()) ++syntax;
-        good = pred == r.ltl || (f.ok() && g.ok() && checker.are_equivalent(f.value, g.value));
-        verdicts.emplace(key, good);
-        if (checker.cache_size() > 20000) checker.clear_cache();
       }
       for (auto* x : {&t, &all, &by_pattern[r.pattern_type], &by_nprops[std::to_string(r.nprops)]}) {
         x->ok += good;
@@ -153,7 +138,8 @@ int eval_splits(const std::string& data_dir, const std::string& model_pattern,
         x->n += 1;
       }
       if (!good && std::getenv("L2L_SHOW_ERRORS"))
-        std::cout << "WRONG\t" << r.pattern_type << "\t" << r.utterance << "\t" << pred << "\t" << r.ltl << "\n";
+        std::cout << "WRONG\t" << r.pattern_type << "\t" << r.utterance << "\t" << reading.ltl
+                  << "\t" << r.ltl << "\n";
     }
     if (stats)
       std::printf("%-26s gold among the beam's readings %6.2f %%\n", split.c_str(),
@@ -288,6 +274,7 @@ int main(int argc, char** argv) {
       // evalfile MODEL FILE [BEAM]: FILE has PATTERN<TAB>N<TAB>UTTERANCE<TAB>LTL lines
       auto tr = nlp::load_lifted_translator(argv[2]);
       automata::language_checker checker;
+      verdict_cache verdicts;
       std::ifstream in(argv[3]);
       int ok = 0, n = 0;
       for (std::string l; std::getline(in, l);) {
@@ -296,8 +283,7 @@ int main(int argc, char** argv) {
         for (std::string x; std::getline(ls, x, '\t');) f.push_back(x);
         if (f.size() < 4) continue;
         auto pred = tr.translate(f[2], {.beam = argc > 4 ? std::stoi(argv[4]) : nlp::decode_options{}.beam});
-        auto a = ltl::parse_lbt(pred.ltl), b = ltl::parse_lbt(f[3]);
-        bool good = pred.ltl == f[3] || (a.ok() && b.ok() && checker.are_equivalent(a.value, b.value));
+        const bool good = equivalent(checker, verdicts, pred.ltl, f[3]);
         ok += good;
         ++n;
         if (!good && std::getenv("L2L_SHOW_ERRORS")) {
