@@ -12,7 +12,6 @@
 #include "lang2ltl/core/error.hh"
 #include "lang2ltl/nlp/clauses.hh"
 #include "lang2ltl/nlp/program.hh"
-#include "lang2ltl/nlp/readings.hh"
 
 namespace lang2ltl::nlp {
 
@@ -226,17 +225,6 @@ float lifted_translator::score(const tokenized_command& cmd, const std::vector<s
                        static_cast<int>(cmd.counts.size()), prog, options);
 }
 
-namespace {
-
-// A finished program of the search, expanded.
-struct reading {
-  std::string ltl;
-  std::vector<std::string> program;
-  float log_prob = 0;
-};
-
-}  // namespace
-
 lifted_translation lifted_translator::translate_whole(const tokenized_command& cmd,
                                                       const decode_options& options) const {
   const auto ids = source_ids(cmd);
@@ -244,30 +232,25 @@ lifted_translation lifted_translator::translate_whole(const tokenized_command& c
   const auto found = decode_programs(nets, static_cast<int>(cmd.letters.size()),
                                      static_cast<int>(cmd.counts.size()), options);
   const auto toks = program_tokens();
-  std::vector<reading> readings;  // best first, as the search finished them
+  // the finished programs, best first, and their formulas
+  std::vector<std::vector<std::string>> programs;
+  std::vector<scored_formula> readings;
   for (const auto& d : found) {
-    reading x;
-    for (auto id : d.tokens) x.program.emplace_back(toks[static_cast<std::size_t>(id)]);
-    auto f = expand_program(x.program, cmd);
+    auto& program = programs.emplace_back();
+    for (auto id : d.tokens) program.emplace_back(toks[static_cast<std::size_t>(id)]);
+    auto f = expand_program(program, cmd);
     if (!f.ok()) throw error(error::kind::internal, "decoded program does not expand: " + f.message());
-    x.ltl = std::move(f.value);
-    x.log_prob = d.log_prob;
-    readings.push_back(std::move(x));
+    readings.push_back({std::move(f.value), d.log_prob});
   }
-  std::size_t chosen = 0;
-  if (options.likeliest_language) {
-    std::vector<scored_formula> formulas;
-    for (const auto& x : readings) formulas.push_back({x.ltl, x.log_prob});
-    chosen = likeliest_language(formulas);
-  }
+  const std::size_t chosen = options.likeliest_language ? likeliest_language(readings) : 0;
   lifted_translation r;
   r.ltl = readings[chosen].ltl;
-  r.program = readings[chosen].program;
+  r.program = std::move(programs[chosen]);
   r.log_prob = readings[chosen].log_prob;
   for (const auto& x : readings) {
     const bool seen = x.ltl == r.ltl || std::any_of(r.alternatives.begin(), r.alternatives.end(),
                                                     [&](const auto& a) { return a.ltl == x.ltl; });
-    if (!seen) r.alternatives.push_back({x.ltl, x.log_prob});
+    if (!seen) r.alternatives.push_back(x);
   }
   return r;
 }

@@ -18,15 +18,13 @@
 #include "lang2ltl/model/seq2seq.hh"
 #include "lang2ltl/model/weights.hh"
 #include "lang2ltl/nlp/decode.hh"
+#include "lang2ltl/nlp/readings.hh"
 #include "lang2ltl/nlp/tokenizer.hh"
 
 namespace lang2ltl::nlp {
 
-/// Another reading the search finished with: a formula and its log-probability.
-struct lifted_alternative {
-  std::string ltl;   ///< lifted formula, LBT
-  float log_prob = 0;
-};
+/// Another reading the search finished with: a lifted formula (LBT) and its log-probability.
+using lifted_alternative = scored_formula;
 
 /// One translation with what produced it.
 struct lifted_translation {
