@@ -110,6 +110,7 @@ int eval_splits(const std::string& data_dir, const std::string& model_pattern,
     std::unordered_map<std::string, nlp::lifted_translation> memo;
     tally t;
     const bool stats = std::getenv("L2L_BEAM_STATS") != nullptr;
+    const bool show_beam = stats && std::getenv("L2L_SHOW_BEAM") != nullptr;
     long in_beam = 0;
     for (const auto& r : rows) {
       auto it = memo.find(r.utterance);
@@ -125,7 +126,7 @@ int eval_splits(const std::string& data_dir, const std::string& model_pattern,
         bool found = good;
         for (const auto& a : reading.alternatives) found = found || same(a.ltl);
         in_beam += found;
-        if (!good && std::getenv("L2L_SHOW_BEAM")) {
+        if (!good && show_beam) {
           std::cout << "MISS\t" << r.pattern_type << "\t" << r.utterance << "\tgold " << r.ltl
                     << "\n    " << reading.log_prob << "\t" << reading.ltl << "\n";
           for (const auto& a : reading.alternatives)
