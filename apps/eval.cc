@@ -41,8 +41,7 @@ struct lifted_args {
   bool json = false;
   bool check = false;
   bool no_charts = false;
-  float clause_margin = nlp::decode_options{}.clause_margin;
-  bool likeliest_language = nlp::decode_options{}.likeliest_language;
+  nlp::decode_options decode;
   std::size_t max_disagreements = 200;
 };
 
@@ -60,11 +59,10 @@ std::string default_data_dir() {
 
 // The shipped lifted translator trained on each split's training set
 // (models/lifted_SPLIT.l2lw), run batched on `threads` threads (added by the nlp/model owner).
-eval::prediction_source lifted_model_source(unsigned threads, float clause_margin,
-                                            bool likeliest_language) {
+eval::prediction_source lifted_model_source(unsigned threads, const nlp::decode_options& decode) {
   eval::prediction_source s;
   s.name = "lang2ltl lifted translator (models/lifted_SPLIT.l2lw)";
-  s.predict = [threads, clause_margin, likeliest_language](
+  s.predict = [threads, decode](
                   std::string_view split, std::span<const data::split_row> rows) {
     const auto path = project_home() + "/models/lifted_" + std::string(split) + ".l2lw";
     if (!fs::exists(path))
@@ -77,9 +75,7 @@ eval::prediction_source lifted_model_source(unsigned threads, float clause_margi
     for (const auto& r : rows) cmds.push_back(r.utterance);
     std::vector<std::string> out;
     out.reserve(rows.size());
-    const nlp::decode_options opt{.clause_margin = clause_margin,
-                                  .likeliest_language = likeliest_language};
-    for (auto& t : tr.translate_batch(cmds, threads, opt)) out.push_back(std::move(t.ltl));
+    for (auto& t : tr.translate_batch(cmds, threads, decode)) out.push_back(std::move(t.ltl));
     return out;
   };
   return s;
@@ -202,7 +198,7 @@ int run_lifted(const lifted_args& a, const std::string& command_line) {
       a.threads ? a.threads : std::max(1u, std::thread::hardware_concurrency());
   eval::scorer scorer({.threads = threads});
   const eval::prediction_source source =
-      a.source == "model" ? lifted_model_source(threads, a.clause_margin, a.likeliest_language)
+      a.source == "model" ? lifted_model_source(threads, a.decode)
                           : eval::paper_replay_source();
   progress_bar bar(a.no_progress ? false : (a.progress || ::isatty(2)));
 
@@ -350,11 +346,7 @@ command add_eval(CLI::App& root) {
                    "exit 1 unless every verdict agrees with t5_tcd_correct and (with all splits) "
                    "each protocol is within 0.1 point of the published accuracy");
   lifted->add_flag("--no-charts", la->no_charts, "do not run gnuplot");
-  lifted->add_option("--clause-margin", la->clause_margin,
-                     "--source model: as `translate --clause-margin` (0: read every command whole)")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 100.0));
-  add_likeliest_option(lifted, la->likeliest_language);
+  add_reading_options(lifted, la->decode, /*with_beam=*/false);  // --source model
   lifted->add_option("--max-disagreements", la->max_disagreements,
                      "how many disagreeing rows to list per split (default 200)");
 

@@ -51,9 +51,7 @@ struct serve_args {
   int port = 8080;
   std::vector<std::string> maps;
   unsigned threads = 0;
-  int beam = nlp::decode_options{}.beam;
-  float clause_margin = nlp::decode_options{}.clause_margin;
-  bool likeliest_language = nlp::decode_options{}.likeliest_language;
+  nlp::decode_options decode;
   bool quiet = false;
   model_choice models;
 };
@@ -465,14 +463,12 @@ class signal_stopper {
 int run(const serve_args& a) {
   if (a.port < 0 || a.port > 65535)
     throw usage_error("--port: expected 0..65535");
-  if (a.beam < 1)
+  if (a.decode.beam < 1)
     throw usage_error("--beam: must be at least 1");
   signal_stopper stopper;  // first, so that every thread started below inherits the mask
   auto parts = load_pipeline_components(a.models);
   service s{parts,
-            pipeline::pipeline(parts, {.decode = {.beam = a.beam,
-                                                   .clause_margin = a.clause_margin,
-                                                   .likeliest_language = a.likeliest_language}}),
+            pipeline::pipeline(parts, {.decode = a.decode}),
             map_store(*parts, a.maps)};
 
   httplib::Server svr;
@@ -528,14 +524,7 @@ command add_serve(CLI::App& root) {
   c.app->add_option("--map", a->maps, "semantic map JSON file to offer by its name (repeatable)")
       ->allow_extra_args(false);
   c.app->add_option("--threads", a->threads, "worker threads (0: httplib's default)");
-  c.app->add_option("--beam", a->beam, "beam size of the lifted translator (1: greedy)")
-      ->capture_default_str()
-      ->check(CLI::Range(1, 64));
-  c.app->add_option("--clause-margin", a->clause_margin,
-                    "as `translate --clause-margin` (0: read every command whole)")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 100.0));
-  add_likeliest_option(c.app, a->likeliest_language);
+  add_reading_options(c.app, a->decode);
   c.app->add_flag("--quiet", a->quiet, "do not log requests on stderr");
   add_model_options(c.app, a->models);
   c.app->footer([] {

@@ -17,7 +17,7 @@ namespace {
 struct train_args {
   std::string split, out, work, data, fixture_dir, style = "macro", factored = "none";
   bool resume = false, no_progress = false, clause_lists = false, period_lists = false,
-       reversed_lists = false, operator_factors = false, open_untargeted = false;
+       reversed_lists = false, operator_factors = false, open_untargeted = false, channel = false;
   int threads = 1, epochs = 8, batch = 64, compositions = 1000, repeat = 2;
   int synthetic = 10000, min_type = 120, validation = 0;
   float short_parts = 0, shared_places = 0, either = 0, open_bias = 0,
@@ -110,6 +110,10 @@ command add_train(CLI::App& root) {
                      "add this to the output bias of the macros no training target uses, at export "
                      "(calibrated stacking; the type-holdout models: 2 to 7, chosen per fold, with "
                      "--open-untargeted)");
+  lifted->add_flag("--channel", args->channel,
+                   "train the channel network instead (program -> command, for reranking the "
+                   "beam; default output models/channel_NAME.l2lw, joined to a model file with "
+                   "`l2l-train ensemble`; docs/training.md, \"Reranking with a channel network\")");
   lifted->add_flag("--resume", args->resume, "continue from the checkpoint in --work");
   lifted->add_flag("--no-progress", args->no_progress, "no progress bar");
   auto rer = std::make_shared<command>(add_train_rer(*c.app));
@@ -128,8 +132,12 @@ command add_train(CLI::App& root) {
     const std::string name = args->split.empty() ? "default" : args->split;
     o.data_dir = args->data.empty() ? project_home() + "/../shared/data" : args->data;
     o.split = args->split;
-    o.out = args->out.empty() ? project_home() + "/models/lifted_" + name + ".l2lw" : args->out;
-    o.work_dir = args->work.empty() ? project_home() + "/build-train/" + name : args->work;
+    const std::string kind = args->channel ? "channel_" : "lifted_";
+    o.out = args->out.empty() ? project_home() + "/models/" + kind + name + ".l2lw" : args->out;
+    o.work_dir = args->work.empty()
+                     ? project_home() + "/build-train/" + (args->channel ? "channel_" : "") + name
+                     : args->work;
+    o.channel = args->channel;
     o.resume = args->resume;
     o.threads = args->threads;
     o.epochs = args->epochs;

@@ -26,11 +26,9 @@ struct translate_args {
   model_choice models;
   std::string map, batch, command;
   unsigned threads = 0;
-  int beam = nlp::decode_options{}.beam;
   float unsure_margin = pipeline::pipeline_options{}.unsure_margin;
   bool json = false;
-  float clause_margin = nlp::decode_options{}.clause_margin;
-  bool likeliest_language = nlp::decode_options{}.likeliest_language;
+  nlp::decode_options decode;
 };
 
 std::vector<std::string> read_lines(const std::string& path) {
@@ -46,8 +44,7 @@ std::vector<std::string> read_lines(const std::string& path) {
 int run_lifted(const translate_args& a) {
   if (!a.map.empty()) throw usage_error("translate: --lifted takes no --map");
   auto tr = nlp::load_lifted_translator(lifted_model_path(a.models));
-  nlp::decode_options opt{.beam = a.beam, .clause_margin = a.clause_margin,
-                          .likeliest_language = a.likeliest_language};
+  const nlp::decode_options& opt = a.decode;
   auto print = [&](const std::string& cmd, const nlp::lifted_translation& t) {
     if (a.json) {
       auto alternatives = nlohmann::json::array();
@@ -202,12 +199,9 @@ int run_batch(const translate_args& a, const pipeline::pipeline& pl, map_cache& 
 }
 
 int run_pipeline(const translate_args& a) {
-  if (a.beam < 1) throw usage_error("--beam: must be at least 1");
+  if (a.decode.beam < 1) throw usage_error("--beam: must be at least 1");
   auto parts = load_pipeline_components(a.models);
-  pipeline::pipeline pl(parts, {.decode = {.beam = a.beam,
-                                           .clause_margin = a.clause_margin,
-                                           .likeliest_language = a.likeliest_language},
-                                .unsure_margin = a.unsure_margin});
+  pipeline::pipeline pl(parts, {.decode = a.decode, .unsure_margin = a.unsure_margin});
   map_cache maps(*parts);
   if (!a.batch.empty()) {
     if (!a.command.empty()) throw usage_error("translate: give a COMMAND or --batch, not both");
@@ -244,23 +238,13 @@ command add_translate(CLI::App& root) {
                     "objects, one JSON answer per line; with --lifted, one lifted command per "
                     "line and one formula per line");
   c.app->add_option("--threads", a->threads, "threads for --batch (0: all cores)");
-  c.app->add_option("--beam", a->beam, "beam size of the lifted translator (1: greedy)")
-      ->capture_default_str()
-      ->check(CLI::Range(1, 64));
   c.app->add_option("--unsure-margin", a->unsure_margin,
                     "warn, and give the other reading (JSON \"other_reading\"), when the lifted "
                     "translator found a reading of another meaning less than this many nats "
                     "below the best (0: never)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 100.0));
-  c.app->add_option("--clause-margin", a->clause_margin,
-                    "also read a command of several clauses clause by clause, and take that "
-                    "reading when the sentence model gives it at most this many nats less than "
-                    "its best; parts joined by \"in addition\", \"moreover\", ... are always "
-                    "conjoined (a warning says so; 0: read every command whole)")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 100.0));
-  add_likeliest_option(c.app, a->likeliest_language);
+  add_reading_options(c.app, a->decode);
   c.app->add_flag("--json", a->json, "one JSON object per command (DESIGN §4 fields)");
   c.app->add_option("command", a->command, "the command");
   c.app->footer([] {

@@ -73,6 +73,10 @@ struct train_options {
   /// Added at export to the output bias of the macros no training target uses (calibrated
   /// stacking, macro_factors.hh `add_open_bias`; metadata `open_bias`). Needs open_untargeted.
   float open_bias = 0.0f;
+  /// Train the channel network instead (nlp/channel.hh): the other way round, program ->
+  /// command tokens, on the same corpus (same held-out material). The translator reranks its
+  /// beam with it. Needs the plain output layer (no factoring, no open macros).
+  bool channel = false;
   bool progress = true;          ///< the progress bar on `log`
 };
 

@@ -187,18 +187,19 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (what == "eval" && argc >= 5) {
-      // eval DATA MODEL[{split}] SPLIT... [beam=N]
+      // eval DATA MODEL[{split}] SPLIT... [beam=N] [channel=W]
       std::vector<std::string> splits;
       nlp::decode_options decoding;
       for (int i = 4; i < argc; ++i) {
         std::string a = argv[i];
         if (a.rfind("beam=", 0) == 0) decoding.beam = std::stoi(a.substr(5));
+        else if (a.rfind("channel=", 0) == 0) decoding.channel_weight = std::stof(a.substr(8));
         else splits.push_back(a);
       }
       return eval_splits(argv[2], argv[3], splits, decoding);
     }
     if (what == "bench" && argc >= 4) {
-      // bench MODEL FILE [BEAM]: per-command wall time of translate() on one thread over the
+      // bench MODEL FILE [BEAM] [CHANNEL_WEIGHT]: per-command wall time of translate() on one thread over the
       // utterances of FILE (evalfile format or one command per line), after one warm-up pass
       auto t0 = std::chrono::steady_clock::now();
       auto tr = nlp::load_lifted_translator(argv[2]);
@@ -211,19 +212,23 @@ int main(int argc, char** argv) {
         for (std::string x; std::getline(ls, x, '\t');) f.push_back(x);
         if (!f.empty()) cmds.push_back(f.size() >= 3 ? f[2] : f[0]);
       }
-      const int beam = argc > 4 ? std::stoi(argv[4]) : nlp::decode_options{}.beam;
-      for (const auto& c : cmds) (void)tr.translate(c, {.beam = beam});
+      const nlp::decode_options decoding{
+          .beam = argc > 4 ? std::stoi(argv[4]) : nlp::decode_options{}.beam,
+          .channel_weight = argc > 5 ? std::stof(argv[5]) : nlp::decode_options{}.channel_weight};
+      const int beam = decoding.beam;
+      for (const auto& c : cmds) (void)tr.translate(c, decoding);
       std::vector<double> ms;
       std::clock_t c0 = std::clock();
       for (const auto& c : cmds) {
         auto a = std::chrono::steady_clock::now();
-        (void)tr.translate(c, {.beam = beam});
+        (void)tr.translate(c, decoding);
         ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - a).count());
       }
       double cpu_ms = 1000.0 * static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC / static_cast<double>(cmds.size());
       std::sort(ms.begin(), ms.end());
-      std::printf("%s: %zu commands, ensemble %zu, beam %d: wall p50 %.3f ms, p99 %.3f ms, CPU %.3f ms/command, load %.1f ms\n",
-                  argv[2], ms.size(), tr.ensemble_size(), beam, ms[ms.size() / 2],
+      std::printf("%s: %zu commands, ensemble %zu, channel weight %g, beam %d: wall p50 %.3f ms, p99 %.3f ms, CPU %.3f ms/command, load %.1f ms\n",
+                  argv[2], ms.size(), tr.ensemble_size(), static_cast<double>(decoding.channel_weight),
+                  beam, ms[ms.size() / 2],
                   ms[std::min(ms.size() - 1, ms.size() * 99 / 100)], cpu_ms, load_ms);
       return 0;
     }
@@ -237,7 +242,8 @@ int main(int argc, char** argv) {
       const model::weights out = model::make_ensemble(std::move(members));
       model::save_weights(out, argv[2]);
       auto tr = nlp::load_lifted_translator(argv[2]);  // checks it loads
-      std::cerr << "wrote " << argv[2] << ": ensemble of " << tr.ensemble_size() << "\n";
+      std::cerr << "wrote " << argv[2] << ": ensemble of " << tr.ensemble_size() << ", "
+                << tr.channel_size() << " channel network(s)\n";
       return 0;
     }
     if (what == "member" && argc == 5) {
@@ -247,7 +253,7 @@ int main(int argc, char** argv) {
       if (k >= members.size())
         throw std::invalid_argument(std::string(argv[3]) + " has " + std::to_string(members.size()) + " members");
       model::save_weights(members[k], argv[2]);
-      (void)nlp::load_lifted_translator(argv[2]);  // checks it loads
+      if (!nlp::is_channel_model(members[k])) (void)nlp::load_lifted_translator(argv[2]);  // checks it loads
       std::cerr << "wrote " << argv[2] << ": member " << k << " of " << argv[3] << "\n";
       return 0;
     }
@@ -267,33 +273,47 @@ int main(int argc, char** argv) {
       auto w = model::load_weights(argv[3]);
       model::store_as(w, model::tensor_storage::float16);
       model::save_weights(w, argv[2]);
+      if (nlp::is_channel_model(w)) {
+        (void)nlp::channel_model(std::make_shared<const model::weights>(model::load_weights(argv[2])));
+        std::cerr << "wrote " << argv[2] << ": a channel network stored as float16\n";
+        return 0;
+      }
       auto tr = nlp::load_lifted_translator(argv[2]);  // checks it loads
       std::cerr << "wrote " << argv[2] << ": " << tr.ensemble_size() << " member(s) stored as float16\n";
       return 0;
     }
     if (what == "evalfile" && argc >= 4) {
-      // evalfile MODEL FILE [BEAM]: FILE has PATTERN<TAB>N<TAB>UTTERANCE<TAB>LTL lines
+      // evalfile MODEL FILE [BEAM] [CHANNEL_WEIGHT...]: FILE has PATTERN<TAB>N<TAB>UTTERANCE<TAB>LTL
+      // lines; one score per channel weight (0 when none is given)
       auto tr = nlp::load_lifted_translator(argv[2]);
-      automata::language_checker checker;
-      verdict_cache verdicts;
-      std::ifstream in(argv[3]);
-      int ok = 0, n = 0;
-      for (std::string l; std::getline(in, l);) {
-        std::vector<std::string> f;
-        std::istringstream ls(l);
-        for (std::string x; std::getline(ls, x, '\t');) f.push_back(x);
-        if (f.size() < 4) continue;
-        auto pred = tr.translate(f[2], {.beam = argc > 4 ? std::stoi(argv[4]) : nlp::decode_options{}.beam});
-        const bool good = equivalent(checker, verdicts, pred.ltl, f[3]);
-        ok += good;
-        ++n;
-        if (!good && std::getenv("L2L_SHOW_ERRORS")) {
-          std::cout << "WRONG\t" << f[0] << "/" << f[1] << "\t" << f[2] << "\t";
-          for (const auto& t : pred.program) std::cout << t << " ";
-          std::cout << "\n";
+      std::vector<float> weights;
+      for (int i = 5; i < argc; ++i) weights.push_back(std::stof(argv[i]));
+      if (weights.empty()) weights.push_back(0.0f);
+      for (const float weight : weights) {
+        automata::language_checker checker;
+        verdict_cache verdicts;
+        std::ifstream in(argv[3]);
+        int ok = 0, n = 0;
+        for (std::string l; std::getline(in, l);) {
+          std::vector<std::string> f;
+          std::istringstream ls(l);
+          for (std::string x; std::getline(ls, x, '\t');) f.push_back(x);
+          if (f.size() < 4) continue;
+          auto pred = tr.translate(f[2], {.beam = argc > 4 ? std::stoi(argv[4]) : nlp::decode_options{}.beam,
+                                          .channel_weight = weight});
+          const bool good = equivalent(checker, verdicts, pred.ltl, f[3]);
+          ok += good;
+          ++n;
+          if (!good && std::getenv("L2L_SHOW_ERRORS")) {
+            std::cout << "WRONG\t" << f[0] << "/" << f[1] << "\t" << f[2] << "\t";
+            for (const auto& t : pred.program) std::cout << t << " ";
+            std::cout << "\n";
+          }
         }
+        std::printf("%s: %d/%d = %.2f %% (channel weight %g)\n", argv[3], ok, n,
+                    100.0 * ok / std::max(1, n), static_cast<double>(weight));
+        std::fflush(stdout);
       }
-      std::printf("%s: %d/%d = %.2f %%\n", argv[3], ok, n, 100.0 * ok / std::max(1, n));
       return 0;
     }
     if (what == "score" && argc >= 5)
@@ -337,6 +357,7 @@ int main(int argc, char** argv) {
         }
         if (k == "operator_factors") { o.operator_factors = std::stoi(a.substr(eq + 1)) != 0; continue; }
         if (k == "open_untargeted") { o.open_untargeted = std::stoi(a.substr(eq + 1)) != 0; continue; }
+        if (k == "channel") { o.channel = std::stoi(a.substr(eq + 1)) != 0; continue; }
         if (k == "open_bias") { o.open_bias = std::stof(a.substr(eq + 1)); continue; }
         if (k == "label_smoothing") { o.label_smoothing = std::stof(a.substr(eq + 1)); continue; }
         if (k == "dropout") { o.dropout = std::stof(a.substr(eq + 1)); continue; }

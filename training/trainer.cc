@@ -232,6 +232,8 @@ std::string join_lines(const std::vector<std::string>& v) {
 }  // namespace
 
 int train_lifted(const train_options& o, std::ostream& log) {
+  if (o.channel && (o.factored_output != train_options::factoring::none || o.open_untargeted))
+    throw error(error::kind::input, "channel: the factored output and open macros are the forward network's");
   if (o.open_bias != 0.0f && !o.open_untargeted)
     throw error(error::kind::input, "open bias: needs the untargeted tokens left out of the loss (open_untargeted)");
   torch::manual_seed(static_cast<std::uint64_t>(o.seed));
@@ -258,15 +260,28 @@ int train_lifted(const train_options& o, std::ostream& log) {
     for (auto& e : corp.examples) e.program = nlp::mark_reversed_lists(e.program);
   auto vocab = build_vocabulary(corp);
   const auto first_word = static_cast<std::int64_t>(2 + nlp::max_slots + nlp::max_counts);
+  // the channel network's command side: the words' ids, then <s> and </s> (nlp/channel.hh)
+  const auto command_bos = static_cast<std::int64_t>(vocab.size());
+  const auto command_eos = command_bos + 1;
   std::vector<encoded_example> ex;
   ex.reserve(corp.examples.size());
   for (const auto& e : corp.examples) {
     encoded_example x;
-    for (const auto& t : e.source) x.src.push_back(vocab.id(t));
-    if (x.src.empty()) x.src.push_back(nlp::vocabulary::unk_id);
-    x.tgt.push_back(nlp::program_bos);
-    for (const auto& t : e.program) x.tgt.push_back(nlp::program_token_id(t));
-    x.tgt.push_back(nlp::program_eos);
+    std::vector<std::int64_t> words, program;
+    for (const auto& t : e.source) words.push_back(vocab.id(t));
+    if (words.empty()) words.push_back(nlp::vocabulary::unk_id);
+    for (const auto& t : e.program) program.push_back(nlp::program_token_id(t));
+    if (o.channel) {
+      x.src = std::move(program);
+      x.tgt.push_back(command_bos);
+      x.tgt.insert(x.tgt.end(), words.begin(), words.end());
+      x.tgt.push_back(command_eos);
+    } else {
+      x.src = std::move(words);
+      x.tgt.push_back(nlp::program_bos);
+      x.tgt.insert(x.tgt.end(), program.begin(), program.end());
+      x.tgt.push_back(nlp::program_eos);
+    }
     ex.push_back(std::move(x));
   }
   log << "lifted corpus" << (o.split.empty() ? std::string(" (all human data)") : " (split " + o.split + ")")
@@ -276,7 +291,9 @@ int train_lifted(const train_options& o, std::ostream& log) {
       << corp.validation.size() << " validation, " << ex.size() << " examples per epoch, vocabulary "
       << vocab.size() << "\n";
 
-  net_config cfg{static_cast<int>(vocab.size()), static_cast<int>(nlp::program_tokens().size()),
+  const auto n_program = static_cast<int>(nlp::program_tokens().size());
+  const auto n_words = static_cast<int>(vocab.size());
+  net_config cfg{o.channel ? n_program : n_words, o.channel ? n_words + 2 : n_program,
                  o.emb, o.enc_hidden, o.enc_layers, o.dec_hidden, o.dec_layers, o.dropout};
   if (o.factored_output != train_options::factoring::none) {
     cfg.factors = factor_matrix(o.factored_output == train_options::factoring::average,
@@ -318,7 +335,7 @@ int train_lifted(const train_options& o, std::ostream& log) {
   }
   auto make_meta = [&](double total_s) {
   std::map<std::string, std::string> meta;
-  meta["model"] = "lifted_translator";
+  meta["model"] = o.channel ? "lifted_channel" : "lifted_translator";
   meta["split"] = o.split.empty() ? "all" : o.split;
   meta["seed"] = std::to_string(o.seed);
   meta["epochs"] = std::to_string(o.epochs);
@@ -339,7 +356,7 @@ int train_lifted(const train_options& o, std::ostream& log) {
   if (o.reversed_lists) meta["reversed_lists"] = "1";
   meta["human_repeat"] = std::to_string(o.human_repeat);
   meta["train_seconds"] = std::to_string(static_cast<int>(total_s));
-  meta["source_vocab"] = join_lines(vocab.tokens());
+  meta[o.channel ? "command_vocab" : "source_vocab"] = join_lines(vocab.tokens());
   std::vector<std::string> out_tokens(nlp::program_tokens().begin(), nlp::program_tokens().end());
   meta["program_vocab"] = join_lines(out_tokens);
   if (!oov_text.empty()) {
@@ -356,7 +373,7 @@ int train_lifted(const train_options& o, std::ostream& log) {
   // validation accuracy (equivalence) of the current network through the lean inference path
   automata::language_checker checker;
   auto validate = [&]() -> double {
-    if (corp.validation.empty()) return -1;
+    if (corp.validation.empty() || o.channel) return -1;
     net->eval();
     auto w = std::make_shared<const model::weights>(exported(make_meta(0)));
     nlp::lifted_translator tr(w);
@@ -439,7 +456,9 @@ int train_lifted(const train_options& o, std::ostream& log) {
     auto t_epoch = std::chrono::steady_clock::now();
     for (std::size_t bi = 0; bi < batches.size(); ++bi) {
       auto [b0, b1] = batches[bi];
-      auto bt = make_batch(ex, std::span(order).subspan(b0, b1 - b0), o.word_dropout, first_word, rng);
+      // word dropout hides source words; the channel network's source is a program
+      auto bt = make_batch(ex, std::span(order).subspan(b0, b1 - b0), o.channel ? 0.0f : o.word_dropout,
+                           first_word, rng);
       opt.zero_grad();
       auto logits = net->forward(bt.src, bt.src_len, bt.tgt_in);
       if (untargeted.defined()) logits = logits + untargeted;
@@ -468,7 +487,7 @@ int train_lifted(const train_options& o, std::ostream& log) {
     double ep_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_epoch).count();
     log << "\nepoch " << epoch + 1 << " done: loss " << std::setprecision(4) << loss_sum / loss_n
         << ", " << format_duration(ep_s);
-    if (!corp.validation.empty())
+    if (!corp.validation.empty() && !o.channel)
       log << ", validation " << std::setprecision(2) << validate() << " % of "
           << corp.validation.size();
     log << "\n";

@@ -44,15 +44,32 @@ std::string project_home() {
   return L2L_SOURCE_DIR;
 }
 
-void add_likeliest_option(CLI::App* app, bool& likeliest_language) {
+void add_reading_options(CLI::App* app, nlp::decode_options& decode, bool with_beam) {
+  if (with_beam)
+    app->add_option("--beam", decode.beam, "beam size of the lifted translator (1: greedy)")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 64));
+  app->add_option("--clause-margin", decode.clause_margin,
+                  "also read a command of several clauses clause by clause, and take that "
+                  "reading when the sentence model gives it at most this many nats less than "
+                  "its best; parts joined by \"in addition\", \"moreover\", ... are always "
+                  "conjoined (a warning says so; 0: read every command whole)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 100.0));
   app->add_option_function<std::string>(
          "--likeliest",
-         [&likeliest_language](const std::string& v) { likeliest_language = v == "language"; },
+         [&decode](const std::string& v) { decode.likeliest_language = v == "language"; },
          "which reading of the lifted translator's beam to take: the likeliest meaning, its "
          "programs' probabilities summed (language, the default), or the likeliest single "
          "program (program)")
       ->check(CLI::IsMember({"program", "language"}))
-      ->default_str(likeliest_language ? "language" : "program");
+      ->default_str(decode.likeliest_language ? "language" : "program");
+  app->add_option("--channel-weight", decode.channel_weight,
+                  "with a channel network in the model file, rank the beam's readings by their "
+                  "log-probability plus this times the channel's log P(command | reading) "
+                  "(0: the search's own order)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 10.0));
 }
 
 }  // namespace lang2ltl::apps

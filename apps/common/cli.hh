@@ -10,6 +10,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "lang2ltl/nlp/decode.hh"
+
 namespace lang2ltl::apps {
 
 /// Exit codes of every subcommand (documented in each --help).
@@ -38,8 +40,10 @@ std::string read_file_or_stdin(const std::string& path);
 /// the LANG2LTL_HOME environment variable.
 std::string project_home();
 
-/// Adds `--likeliest program|language` (nlp::decode_options::likeliest_language) to `app`.
-void add_likeliest_option(CLI::App* app, bool& likeliest_language);
+/// Adds the lifted translator's reading options to `app`, each writing its field of `decode`:
+/// `--beam` (when `with_beam`), `--clause-margin`, `--likeliest program|language` and
+/// `--channel-weight`.
+void add_reading_options(CLI::App* app, nlp::decode_options& decode, bool with_beam = true);
 
 /// Each subcommand registers itself on the root app and sets `run` to its body.
 struct command {

@@ -6,6 +6,7 @@
 #include <cctype>
 #include <functional>
 #include <mutex>
+#include <numeric>
 #include <sstream>
 #include <thread>
 
@@ -17,33 +18,23 @@ namespace lang2ltl::nlp {
 
 namespace {
 
-std::vector<std::string> lines(const std::string& s) {
-  std::vector<std::string> out;
-  std::istringstream in(s);
-  for (std::string l; std::getline(in, l);) out.push_back(l);
-  return out;
+// The program vocabulary of a network's file, checked against this build's: a model may
+// predate tokens appended since (it then never writes or reads them).
+void check_program_vocab(const model::weights& w, const std::string& size_key) {
+  const auto out = metadata_lines(w.meta_at("program_vocab"));
+  const auto mine = program_tokens();
+  if (out.size() > mine.size() || !std::equal(out.begin(), out.end(), mine.begin()))
+    throw error(error::kind::model, "weights: the model's program vocabulary is not this build's");
+  if (static_cast<int>(out.size()) != w.meta_int(size_key))
+    throw error(error::kind::model, "weights: program vocabulary size differs from " + size_key);
 }
 
-vocabulary source_vocab(const model::weights& w) {
+word_table source_words(const model::weights& w) {
   if (w.meta.count("model") == 0 || w.meta_at("model") != "lifted_translator")
     throw error(error::kind::model, "weights: not a lifted-translator model");
-  try {
-    auto v = vocabulary(lines(w.meta_at("source_vocab")));
-    if (static_cast<int>(v.size()) != w.meta_int("vocab_in"))
-      throw error(error::kind::model, "weights: source vocabulary size differs from vocab_in");
-    auto out = lines(w.meta_at("program_vocab"));
-    auto mine = program_tokens();
-    // a model may predate tokens appended since: it then never writes them
-    if (out.size() > mine.size() || !std::equal(out.begin(), out.end(), mine.begin()))
-      throw error(error::kind::model, "weights: the model's program vocabulary is not this build's");
-    if (static_cast<int>(out.size()) != w.meta_int("vocab_out"))
-      throw error(error::kind::model, "weights: program vocabulary size differs from vocab_out");
-    return v;
-  } catch (const std::invalid_argument& e) {
-    throw error(error::kind::model, std::string("weights: ") + e.what());
-  }
+  check_program_vocab(w, "vocab_out");
+  return word_table::read(w, "source_vocab", w.meta_int("vocab_in"));
 }
-
 
 // The members of an ensemble file (moved out of `w`), shared.
 std::vector<std::shared_ptr<const model::weights>> split_members(model::weights&& w) {
@@ -61,39 +52,24 @@ std::vector<std::shared_ptr<const model::weights>> split_members(std::shared_ptr
 }  // namespace
 
 lifted_translator::member::member(std::shared_ptr<const model::weights> weights)
-    : w(std::move(weights)), net(w), vocab(source_vocab(*w)) {
-  if (auto it = w->meta.find("oov_map"); it != w->meta.end()) {
-    for (const auto& l : lines(it->second)) {
-      auto tab = l.find('\t');
-      if (tab == std::string::npos) throw error(error::kind::model, "weights: bad oov_map line");
-      auto id = vocab.exact_id(l.substr(tab + 1));
-      if (id < 0) throw error(error::kind::model, "weights: oov_map names an unknown word");
-      oov.emplace(l.substr(0, tab), id);
-    }
-  }
-}
-
-std::int32_t lifted_translator::member::source_id(const std::string& token) const {
-  auto id = vocab.id(token);
-  if (id == vocabulary::unk_id && !oov.empty()) {
-    if (auto it = oov.find(token); it != oov.end()) return it->second;
-  }
-  return id;
-}
+    : w(std::move(weights)), net(w), words(source_words(*w)) {}
 
 lifted_translator::lifted_translator(std::shared_ptr<const model::weights> w) {
-  for (auto& part : split_members(std::move(w))) members_.emplace_back(std::move(part));
-  check_members();
+  add_networks(split_members(std::move(w)));
 }
 
-lifted_translator::lifted_translator(model::weights&& w) {
-  for (auto& part : split_members(std::move(w))) members_.emplace_back(std::move(part));
-  check_members();
-}
+lifted_translator::lifted_translator(model::weights&& w) { add_networks(split_members(std::move(w))); }
 
 // Members are decoded together, so they must write the same program tokens: a member trained
 // before a token was appended cannot join one trained after.
-void lifted_translator::check_members() const {
+void lifted_translator::add_networks(std::vector<std::shared_ptr<const model::weights>> parts) {
+  for (auto& part : parts) {
+    if (is_channel_model(*part))
+      channels_.emplace_back(std::move(part));
+    else
+      members_.emplace_back(std::move(part));
+  }
+  if (members_.empty()) throw error(error::kind::model, "weights: a channel network alone translates nothing");
   for (const auto& m : members_)
     if (m.net.config().vocab_out != members_.front().net.config().vocab_out)
       throw error(error::kind::model,
@@ -201,7 +177,7 @@ std::vector<std::vector<std::int32_t>> lifted_translator::source_ids(
   std::vector<std::vector<std::int32_t>> ids(members_.size());
   for (std::size_t m = 0; m < members_.size(); ++m) {
     ids[m].reserve(cmd.tokens.size() + 1);
-    for (const auto& t : cmd.tokens) ids[m].push_back(members_[m].source_id(t));
+    for (const auto& t : cmd.tokens) ids[m].push_back(members_[m].words.id(t));
     if (ids[m].empty()) ids[m].push_back(vocabulary::unk_id);
   }
   return ids;
@@ -221,8 +197,18 @@ float lifted_translator::score(const tokenized_command& cmd, const std::vector<s
   const auto nets = networks(ids);
   std::vector<std::int32_t> prog;
   for (const auto& t : program) prog.push_back(program_token_id(t));
-  return score_program(nets, static_cast<int>(cmd.letters.size()),
-                       static_cast<int>(cmd.counts.size()), prog, options);
+  const float log_prob = score_program(nets, static_cast<int>(cmd.letters.size()),
+                                       static_cast<int>(cmd.counts.size()), prog, options);
+  return log_prob + channel_term(cmd, prog, options);
+}
+
+float lifted_translator::channel_term(const tokenized_command& cmd,
+                                      std::span<const std::int32_t> program,
+                                      const decode_options& options) const {
+  if (channels_.empty() || options.channel_weight == 0.0f) return 0.0f;
+  double sum = 0;
+  for (const auto& c : channels_) sum += c.log_likelihood(cmd, program);
+  return options.channel_weight * static_cast<float>(sum / static_cast<double>(channels_.size()));
 }
 
 lifted_translation lifted_translator::translate_whole(const tokenized_command& cmd,
@@ -240,7 +226,19 @@ lifted_translation lifted_translator::translate_whole(const tokenized_command& c
     for (auto id : d.tokens) program.emplace_back(toks[static_cast<std::size_t>(id)]);
     auto f = expand_program(program, cmd);
     if (!f.ok()) throw error(error::kind::internal, "decoded program does not expand: " + f.message());
-    readings.push_back({std::move(f.value), d.log_prob});
+    readings.push_back({std::move(f.value), d.log_prob + channel_term(cmd, d.tokens, options)});
+  }
+  if (!channels_.empty() && options.channel_weight != 0.0f) {  // best first by the new scores
+    std::vector<std::size_t> order(readings.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::stable_sort(order.begin(), order.end(), [&](auto x, auto y) {
+      return readings[x].log_prob > readings[y].log_prob;
+    });
+    std::vector<std::vector<std::string>> p;
+    std::vector<scored_formula> r;
+    for (auto i : order) p.push_back(std::move(programs[i])), r.push_back(std::move(readings[i]));
+    programs = std::move(p);
+    readings = std::move(r);
   }
   const std::size_t chosen = options.likeliest_language ? likeliest_language(readings) : 0;
   lifted_translation r;

@@ -2,6 +2,7 @@
 // `lang2ltl translate` end to end: the DESIGN §4 JSON fields of the grounded path, the text
 // output, batches (order, per-line maps, bad lines that lose nothing), exit codes and errors.
 #include "apps/cli_runner.hh"
+#include "lang2ltl/model/weights.hh"
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -119,6 +120,35 @@ TEST(TranslateCli, BadInputExitsTwoWithAMessage) {
   EXPECT_EQ(run_cli("--model /nonexistent.l2lw 'go to the couch'").status, 2);
   auto utf8 = run_cli("--map " + house() + " \"$(printf 'go to the caf\\303')\"");
   EXPECT_EQ(utf8.status, 2);
+  auto weight = run_cli("--lifted --channel-weight 20 'go to a'");
+  EXPECT_EQ(weight.status, 2);
+  EXPECT_NE(weight.out.find("--channel-weight"), std::string::npos) << weight.out;
+}
+
+// The reading options reach the lifted translator: a file with the test fixture's channel
+// network beside the shipped utt_0.2_0 members reads with it, and as without it at weight 0.
+TEST(TranslateCli, ChannelWeightReranksWithAChannelNetwork) {
+  const auto joined = ::testing::TempDir() + "/with_channel.l2lw";
+  {
+    auto members = lang2ltl::model::ensemble_members(lang2ltl::model::load_weights(
+        std::string(L2L_SOURCE_DIR) + "/models/lifted_utt_0.2_0.l2lw"));
+    members.push_back(lang2ltl::model::load_weights(std::string(L2L_TEST_DATA) +
+                                                    "/channel_utt_0.2_0.l2lw"));
+    lang2ltl::model::save_weights(lang2ltl::model::make_ensemble(std::move(members)), joined);
+  }
+  const std::string cmd = " --lifted --json 'go to a and then go to b'";
+  const auto plain = run_cli("--split utt_0.2_0" + cmd, false);
+  const auto off = run_cli("--model " + joined + " --channel-weight 0" + cmd, false);
+  const auto on = run_cli("--model " + joined + cmd, false);
+  ASSERT_EQ(plain.status, 0) << plain.out;
+  ASSERT_EQ(off.status, 0) << off.out;
+  ASSERT_EQ(on.status, 0) << on.out;
+  const auto p = nlohmann::json::parse(plain.out), f = nlohmann::json::parse(off.out),
+             n = nlohmann::json::parse(on.out);
+  EXPECT_EQ(p["log_prob"], f["log_prob"]);
+  // the default weight adds the channel's (negative) log-likelihood of the whole command
+  EXPECT_LT(n["log_prob"].get<double>(), f["log_prob"].get<double>() - 1.0);
+  EXPECT_EQ(n["lifted"]["ltl"], "F & a F b");
 }
 
 TEST(TranslateCli, LiftedBatchKeepsBlankLines) {

@@ -3,6 +3,7 @@
 // model and the logits libtorch computed for it (`lang2ltl train tiny-fixture`, training/).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <memory>
@@ -90,7 +91,10 @@ TEST(Seq2seqParity, PerturbedWeightsAreDetected) {
 // The shipped default model's widths are several SIMD packets, unlike the tiny model's.
 TEST(Seq2seqParity, StepsGiveTheSameBitsWhereverTheStateLies) {
   auto members = ensemble_members(load_weights(std::string(L2L_SOURCE_DIR) + "/models/lifted_default.l2lw"));
-  seq2seq net(std::make_shared<const weights>(std::move(members.back())));
+  auto widest = std::max_element(members.begin(), members.end(), [](const auto& x, const auto& y) {
+    return x.meta_int("dec_hidden") < y.meta_int("dec_hidden");
+  });
+  seq2seq net(std::make_shared<const weights>(std::move(*widest)));
   const std::vector<std::int32_t> source{3, 7, 11, 5, 2, 9, 4};
   const std::vector<std::int32_t> program{1, 4, 6, 2, 5};
   auto run = [&](decoder_state& st) {
@@ -178,7 +182,9 @@ TEST(Weights, Float16BitsAreTheNearestHalfTiesToEven) {
       if ((n & 0x7c00) == 0x7c00) continue;
       const double other = std::abs(static_cast<double>(float16_value(static_cast<std::uint16_t>(n | (h & 0x8000)))) - x);
       ASSERT_LE(err, other) << x;
-      if (err == other) ASSERT_EQ(h & 1, 0) << x << " is a tie";
+      if (err == other) {
+        ASSERT_EQ(h & 1, 0) << x << " is a tie";
+      }
     }
   }
 }

@@ -33,6 +33,13 @@ struct decode_options {
   /// the likeliest single program. Several programs can spell one formula (list orders, a
   /// conjunction's order), and the model's belief in a meaning is split among them.
   bool likeliest_language = true;
+  /// The lifted translator's too, with a channel network in the model file (nlp/channel.hh):
+  /// each finished reading is scored by its log-probability plus this times the channel's
+  /// log P(command | program), and ranked by that score (noisy-channel reranking); the
+  /// readings' `log_prob` are then these scores. 0: the search's own scores. 0.3 was chosen on
+  /// validation sentences held out of both networks' training (docs/training.md, "Reranking
+  /// with a channel network"). A file without a channel network is read as before.
+  float channel_weight = 0.3f;
 };
 
 /// A decoded program (token ids without <s> / </s>) and its log-probability under the model

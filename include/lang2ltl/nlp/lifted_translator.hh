@@ -17,9 +17,11 @@
 
 #include "lang2ltl/model/seq2seq.hh"
 #include "lang2ltl/model/weights.hh"
+#include "lang2ltl/nlp/channel.hh"
 #include "lang2ltl/nlp/decode.hh"
 #include "lang2ltl/nlp/readings.hh"
 #include "lang2ltl/nlp/tokenizer.hh"
+#include "lang2ltl/nlp/word_table.hh"
 
 namespace lang2ltl::nlp {
 
@@ -30,7 +32,9 @@ using lifted_alternative = scored_formula;
 struct lifted_translation {
   std::string ltl;                   ///< lifted formula, LBT
   std::vector<std::string> program;  ///< the decoded program (tokens)
-  float log_prob = 0;                ///< the program's (grammar-renormalized) log-probability
+  /// the program's (grammar-renormalized) log-probability; with the channel network on
+  /// (`decode_options::channel_weight`), its score: that plus the weighted channel term
+  float log_prob = 0;
   /// The other programs the beam finished, best first, one per formula text that differs from
   /// `ltl` and from the ones before (a text may still have the same language). Empty with
   /// greedy decoding. `log_prob - alternatives[0].log_prob` is the margin over the next formula
@@ -72,30 +76,35 @@ class lifted_translator {
 
   /// The (first member's) weights and source vocabulary.
   const model::weights& weights() const noexcept { return *members_.front().w; }
-  const vocabulary& source_vocabulary() const noexcept { return members_.front().vocab; }
+  const vocabulary& source_vocabulary() const noexcept { return members_.front().words.vocab; }
   /// Networks averaged at every decoding step (1 unless the file is an ensemble, metadata
   /// `ensemble` = K and members under `m0.` ... `m{K-1}.`; docs/formats/weights.md).
   std::size_t ensemble_size() const noexcept { return members_.size(); }
+  /// Channel networks in the file (members of metadata `model` = lifted_channel), which rerank
+  /// the finished readings (`decode_options::channel_weight`); not counted in `ensemble_size`.
+  std::size_t channel_size() const noexcept { return channels_.size(); }
 
  private:
   struct member {
     std::shared_ptr<const model::weights> w;
     model::seq2seq net;
-    vocabulary vocab;
-    /// Unknown word -> id of its nearest known word (metadata `oov_map`, optional; see
-    /// training/oov_map.hh). Consulted only when the vocabulary's own fallback gives <unk>.
-    std::unordered_map<std::string, std::int32_t> oov;
+    word_table words;
 
     explicit member(std::shared_ptr<const model::weights> weights);
-    std::int32_t source_id(const std::string& token) const;
   };
-  void check_members() const;
+  /// Sorts a file's networks into decoding members and channel networks, and checks them.
+  void add_networks(std::vector<std::shared_ptr<const model::weights>> parts);
   /// Each member's source ids for `cmd`, and the members with them (the spans point into `ids`).
   std::vector<std::vector<std::int32_t>> source_ids(const tokenized_command& cmd) const;
   std::vector<ensemble_member> networks(const std::vector<std::vector<std::int32_t>>& ids) const;
-  /// The ensemble's log-probability of `program` (token strings) for `cmd`.
+  /// The ensemble's log-probability of `program` (token strings) for `cmd`, plus the channel
+  /// term when `options` turn it on (`channel_weight`): a reading's score.
   float score(const tokenized_command& cmd, const std::vector<std::string>& program,
               const decode_options& options) const;
+  /// `options.channel_weight` times the channel networks' mean log P(cmd | program); 0 without
+  /// a channel network.
+  float channel_term(const tokenized_command& cmd, std::span<const std::int32_t> program,
+                     const decode_options& options) const;
   lifted_translation translate_whole(const tokenized_command& cmd,
                                      const decode_options& options) const;
   /// The command read clause by clause, when that reading differs from `whole` and either its
@@ -112,6 +121,7 @@ class lifted_translator {
       const std::function<lifted_translation(std::string_view, const tokenized_command&)>& read)
       const;
   std::vector<member> members_;
+  std::vector<channel_model> channels_;
 };
 
 /// Reads a model file (docs/formats/weights.md) and builds the translator. Throws
