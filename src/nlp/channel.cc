@@ -22,14 +22,7 @@ namespace {
 std::shared_ptr<const model::weights> checked(std::shared_ptr<const model::weights> w) {
   if (!w || !is_channel_model(*w))
     throw error(error::kind::model, "weights: not a channel network");
-  const auto programs = metadata_lines(w->meta_at("program_vocab"));
-  const auto mine = program_tokens();
-  if (programs.size() > mine.size() || !std::equal(programs.begin(), programs.end(), mine.begin()))
-    throw error(error::kind::model,
-                "weights: the channel network's program vocabulary is not this build's");
-  if (static_cast<int>(programs.size()) != w->meta_int("vocab_in"))
-    throw error(error::kind::model,
-                "weights: the channel network's program vocabulary differs from vocab_in");
+  check_program_vocabulary(*w, "vocab_in");
   return w;
 }
 

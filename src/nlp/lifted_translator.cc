@@ -7,7 +7,6 @@
 #include <functional>
 #include <mutex>
 #include <numeric>
-#include <sstream>
 #include <thread>
 
 #include "lang2ltl/core/error.hh"
@@ -18,21 +17,10 @@ namespace lang2ltl::nlp {
 
 namespace {
 
-// The program vocabulary of a network's file, checked against this build's: a model may
-// predate tokens appended since (it then never writes or reads them).
-void check_program_vocab(const model::weights& w, const std::string& size_key) {
-  const auto out = metadata_lines(w.meta_at("program_vocab"));
-  const auto mine = program_tokens();
-  if (out.size() > mine.size() || !std::equal(out.begin(), out.end(), mine.begin()))
-    throw error(error::kind::model, "weights: the model's program vocabulary is not this build's");
-  if (static_cast<int>(out.size()) != w.meta_int(size_key))
-    throw error(error::kind::model, "weights: program vocabulary size differs from " + size_key);
-}
-
 word_table source_words(const model::weights& w) {
   if (w.meta.count("model") == 0 || w.meta_at("model") != "lifted_translator")
     throw error(error::kind::model, "weights: not a lifted-translator model");
-  check_program_vocab(w, "vocab_out");
+  check_program_vocabulary(w, "vocab_out");
   return word_table::read(w, "source_vocab", w.meta_int("vocab_in"));
 }
 
@@ -58,7 +46,9 @@ lifted_translator::lifted_translator(std::shared_ptr<const model::weights> w) {
   add_networks(split_members(std::move(w)));
 }
 
-lifted_translator::lifted_translator(model::weights&& w) { add_networks(split_members(std::move(w))); }
+lifted_translator::lifted_translator(model::weights&& w) {
+  add_networks(split_members(std::move(w)));
+}
 
 // Members are decoded together, so they must write the same program tokens: a member trained
 // before a token was appended cannot join one trained after.
@@ -69,7 +59,8 @@ void lifted_translator::add_networks(std::vector<std::shared_ptr<const model::we
     else
       members_.emplace_back(std::move(part));
   }
-  if (members_.empty()) throw error(error::kind::model, "weights: a channel network alone translates nothing");
+  if (members_.empty())
+    throw error(error::kind::model, "weights: a channel network alone translates nothing");
   for (const auto& m : members_)
     if (m.net.config().vocab_out != members_.front().net.config().vocab_out)
       throw error(error::kind::model,

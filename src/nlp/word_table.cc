@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: MIT
 #include "lang2ltl/nlp/word_table.hh"
 
+#include <algorithm>
 #include <sstream>
 #include <stdexcept>
 
 #include "lang2ltl/core/error.hh"
+#include "lang2ltl/nlp/program.hh"
 
 namespace lang2ltl::nlp {
 
@@ -13,6 +15,15 @@ std::vector<std::string> metadata_lines(const std::string& value) {
   std::istringstream in(value);
   for (std::string l; std::getline(in, l);) out.push_back(l);
   return out;
+}
+
+void check_program_vocabulary(const model::weights& w, const std::string& size_key) {
+  const auto theirs = metadata_lines(w.meta_at("program_vocab"));
+  const auto mine = program_tokens();
+  if (theirs.size() > mine.size() || !std::equal(theirs.begin(), theirs.end(), mine.begin()))
+    throw error(error::kind::model, "weights: the model's program vocabulary is not this build's");
+  if (static_cast<int>(theirs.size()) != w.meta_int(size_key))
+    throw error(error::kind::model, "weights: program vocabulary size differs from " + size_key);
 }
 
 word_table word_table::read(const model::weights& w, const std::string& key, int size) {

@@ -19,6 +19,11 @@ namespace lang2ltl::nlp {
 /// The lines of a metadata value.
 std::vector<std::string> metadata_lines(const std::string& value);
 
+/// Checks a network file's `program_vocab` against this build's program tokens (a network may
+/// predate tokens appended since: it then never writes or reads them) and against the size in
+/// metadata `size_key`; throws error{kind::model} otherwise.
+void check_program_vocabulary(const model::weights& w, const std::string& size_key);
+
 struct word_table {
   vocabulary vocab;
   /// Unknown word -> id of its nearest known word; consulted only when the vocabulary's own
