@@ -284,11 +284,11 @@ int main(int argc, char** argv) {
     }
     if (what == "evalfile" && argc >= 4) {
       // evalfile MODEL FILE [BEAM] [CHANNEL_WEIGHT...]: FILE has PATTERN<TAB>N<TAB>UTTERANCE<TAB>LTL
-      // lines; one score per channel weight (0 when none is given)
+      // lines; one score per channel weight (the translator's default when none is given)
       auto tr = nlp::load_lifted_translator(argv[2]);
       std::vector<float> weights;
       for (int i = 5; i < argc; ++i) weights.push_back(std::stof(argv[i]));
-      if (weights.empty()) weights.push_back(0.0f);
+      if (weights.empty()) weights.push_back(nlp::decode_options{}.channel_weight);
       for (const float weight : weights) {
         automata::language_checker checker;
         verdict_cache verdicts;

@@ -373,7 +373,7 @@ int train_lifted(const train_options& o, std::ostream& log) {
   // validation accuracy (equivalence) of the current network through the lean inference path
   automata::language_checker checker;
   auto validate = [&]() -> double {
-    if (corp.validation.empty() || o.channel) return -1;
+    if (corp.validation.empty()) return -1;
     net->eval();
     auto w = std::make_shared<const model::weights>(exported(make_meta(0)));
     nlp::lifted_translator tr(w);

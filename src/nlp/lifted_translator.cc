@@ -196,7 +196,7 @@ float lifted_translator::score(const tokenized_command& cmd, const std::vector<s
 float lifted_translator::channel_term(const tokenized_command& cmd,
                                       std::span<const std::int32_t> program,
                                       const decode_options& options) const {
-  if (channels_.empty() || options.channel_weight == 0.0f) return 0.0f;
+  if (!reranks(options)) return 0.0f;
   double sum = 0;
   for (const auto& c : channels_) sum += c.log_likelihood(cmd, program);
   return options.channel_weight * static_cast<float>(sum / static_cast<double>(channels_.size()));
@@ -219,7 +219,7 @@ lifted_translation lifted_translator::translate_whole(const tokenized_command& c
     if (!f.ok()) throw error(error::kind::internal, "decoded program does not expand: " + f.message());
     readings.push_back({std::move(f.value), d.log_prob + channel_term(cmd, d.tokens, options)});
   }
-  if (!channels_.empty() && options.channel_weight != 0.0f) {  // best first by the new scores
+  if (reranks(options)) {  // best first by the new scores
     std::vector<std::size_t> order(readings.size());
     std::iota(order.begin(), order.end(), std::size_t{0});
     std::stable_sort(order.begin(), order.end(), [&](auto x, auto y) {

@@ -101,8 +101,12 @@ class lifted_translator {
   /// term when `options` turn it on (`channel_weight`): a reading's score.
   float score(const tokenized_command& cmd, const std::vector<std::string>& program,
               const decode_options& options) const;
-  /// `options.channel_weight` times the channel networks' mean log P(cmd | program); 0 without
-  /// a channel network.
+  /// Whether a channel network reranks the readings under `options` (one, and a weight).
+  bool reranks(const decode_options& options) const noexcept {
+    return !channels_.empty() && options.channel_weight != 0.0f;
+  }
+  /// `options.channel_weight` times the channel networks' mean log P(cmd | program); 0 unless
+  /// `reranks(options)`.
   float channel_term(const tokenized_command& cmd, std::span<const std::int32_t> program,
                      const decode_options& options) const;
   lifted_translation translate_whole(const tokenized_command& cmd,
