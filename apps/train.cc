@@ -17,7 +17,7 @@ namespace {
 struct train_args {
   std::string split, out, work, data, fixture_dir, style = "macro", factored = "none";
   bool resume = false, no_progress = false, clause_lists = false, period_lists = false,
-       reversed_lists = false, operator_factors = false, open_untargeted = false, channel = false;
+       postposed_clauses = false, reversed_lists = false, operator_factors = false, open_untargeted = false, channel = false;
   int threads = 1, epochs = 8, batch = 64, compositions = 1000, repeat = 2;
   int synthetic = 10000, min_type = 120, validation = 0;
   float short_parts = 0, shared_places = 0, either = 0, open_bias = 0,
@@ -81,6 +81,10 @@ command add_train(CLI::App& root) {
                    "also vary the number of places of rows whose clauses each link two places of "
                    "a chain (\"do not go to c until b is visited and do not go to b until a is "
                    "visited\")");
+  lifted->add_flag("--postposed-clauses", args->postposed_clauses,
+                   "also train on each row that opens with an adverbial clause (\"as soon as you "
+                   "get to a , move to b\") with that clause put last (\"move to b as soon as you "
+                   "get to a\"), and have half of such grammar commands come so");
   lifted->add_flag("--reversed-lists", args->reversed_lists,
                    "write each place list that runs against the order of mention in mention "
                    "order behind `reversed` (the formula-fold models' targets)");
@@ -150,6 +154,7 @@ command add_train(CLI::App& root) {
     o.synthetic_reused_places = args->reused_places;
     o.clause_lists = args->clause_lists;
     o.period_lists = args->period_lists;
+    o.postposed_clauses = args->postposed_clauses;
     o.reversed_lists = args->reversed_lists;
     o.human_repeat = args->repeat;
     o.synthetic = args->synthetic;

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "lang2ltl/core/error.hh"
+#include "lang2ltl/data/clause_order.hh"
 #include "lang2ltl/data/synthetic.hh"
 #include "lang2ltl/ltl/parse.hh"
 #include "lang2ltl/ltl/patterns.hh"
@@ -429,11 +430,39 @@ corpus build_corpus(const std::string& data_dir, const corpus_options& o) {
       c.validation.push_back(rows[human_row[(*groups[g]).front()]]);
     }
     std::vector<pair_example> kept;
-    for (std::size_t i = 0; i < human.size(); ++i)
-      if (!drop[i]) kept.push_back(std::move(human[i]));
+    std::vector<std::size_t> kept_row;
+    for (std::size_t i = 0; i < human.size(); ++i) {
+      if (drop[i]) continue;
+      kept.push_back(std::move(human[i]));
+      kept_row.push_back(human_row[i]);
+    }
     human = std::move(kept);
+    human_row = std::move(kept_row);
   }
   c.human_rows = human.size();
+  // the training rows again with their opening clauses put last; they count as human rows
+  // below (repeated, varied and composed alike)
+  if (o.postposed_clauses) {
+    auto pun = data::parse_lifted_csv(
+        read_file(data_dir + "/lang2ltl_lifted/symbolic_batch12_noperm_pun.csv"));
+    if (!pun.ok()) throw error(error::kind::input, "punctuated lifted CSV: " + pun.message());
+    const std::size_t rows_before = human.size();
+    for (std::size_t i = 0; i < rows_before; ++i) {
+      const auto& r = rows[human_row[i]];
+      const auto at = static_cast<std::size_t>(r.csv_row);
+      if (r.csv_row < 0 || at >= pun.value.size() || pun.value[at].ltl != r.ltl ||
+          pun.value[at].pattern_type != r.pattern_type)
+        throw error(error::kind::input, "punctuated lifted CSV: row " + std::to_string(r.csv_row) +
+                                            " is not the plain CSV's row");
+      const auto text = data::postposed_clauses(pun.value[at].utterance);
+      if (text.empty()) continue;
+      auto cmd = nlp::tokenize_lifted(text);
+      auto prog = nlp::program_for_formula(r.ltl, cmd, o.style, r.pattern_type);
+      if (!prog || cmd.tokens == human[i].source) continue;
+      human.push_back({cmd.tokens, *prog, r.pattern_type, human[i].n, cmd.counts, false});
+      ++c.postposed;
+    }
+  }
   // each row human_repeat times; rows of rare pattern types more often (min_type_examples)
   std::map<std::string, int> per_type;
   for (const auto& e : human) ++per_type[e.pattern];
@@ -529,6 +558,7 @@ corpus build_corpus(const std::string& data_dir, const corpus_options& o) {
     data::synth_options so;
     so.composition_rate = o.synthetic_composition_rate;
     so.reused_places = o.synthetic_reused_places;
+    if (o.postposed_clauses) so.postposed_clauses = 0.5;
     data::exclude_held_out(so, c.held);
     data::synthesizer gen(so);
     for (auto& r : gen.generate(static_cast<std::size_t>(o.synthetic), o.seed * 7919 + 3)) {

@@ -53,6 +53,14 @@ struct corpus_options {
   /// chain ("do not go to c until b is visited and do not go to b until a is visited"): the
   /// ordered family's phrasings, with a place taken out or put in (`period_variant`).
   bool period_lists = false;
+  /// Each training row that opens a sentence with an adverbial clause ("as soon as you get to
+  /// a , you have to move to b") also as the same sentence with that clause put after its main
+  /// clause ("you have to move to b as soon as you get to a"), same formula: which place
+  /// triggers and which reacts is told by the subordinator, not by the order of mention. Read
+  /// from the dataset's punctuated CSV, whose commas mark where the clause ends
+  /// (`data::postposed_clauses`). The grammar commands of such forms come so half the time
+  /// (`data::synth_options::postposed_clauses`).
+  bool postposed_clauses = false;
   /// Commands drawn from the project's English grammar (data::synthesizer), with the split's
   /// held-out (pattern, n) pairs and types excluded (data::exclude_held_out).
   int synthetic = 0;
@@ -78,6 +86,7 @@ struct corpus {
   std::size_t skipped_rows = 0;     ///< rows with no program (a letter missing from the text)
   std::size_t synthetic = 0;
   std::size_t grammar_synthetic = 0;  ///< of `synthetic`, drawn from data::synthesizer
+  std::size_t postposed = 0;        ///< rows added by `corpus_options::postposed_clauses`
   /// Synthetic examples dropped because their formula is, as a whole, an instance of a held-out
   /// (pattern, n) or type although their parts are not (`leak_guard`).
   std::size_t dropped_leaks = 0;

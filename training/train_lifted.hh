@@ -39,6 +39,7 @@ struct train_options {
   float either = 0.0f;           ///< chance a choice composition starts with "either"
   bool clause_lists = false;     ///< list-length variants of one-place-per-clause rows too
   bool period_lists = false;     ///< and of rows whose clauses each link two chained places
+  bool postposed_clauses = false;  ///< rows opening with an adverbial clause also with it last
   /// Targets whose falling place lists are written rising behind nlp::reversed_token
   /// (nlp::mark_reversed_lists).
   bool reversed_lists = false;

@@ -341,6 +341,7 @@ int main(int argc, char** argv) {
         if (k == "either") { o.either = std::stof(a.substr(eq + 1)); continue; }
         if (k == "clause_lists") { o.clause_lists = std::stoi(a.substr(eq + 1)) != 0; continue; }
         if (k == "period_lists") { o.period_lists = std::stoi(a.substr(eq + 1)) != 0; continue; }
+        if (k == "postposed") { o.postposed_clauses = std::stoi(a.substr(eq + 1)) != 0; continue; }
         if (k == "reversed_lists") { o.reversed_lists = std::stoi(a.substr(eq + 1)) != 0; continue; }
         if (k == "factored") {
           const auto v = a.substr(eq + 1);

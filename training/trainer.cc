@@ -248,6 +248,7 @@ int train_lifted(const train_options& o, std::ostream& log) {
   co.either = o.either;
   co.clause_lists = o.clause_lists;
   co.period_lists = o.period_lists;
+  co.postposed_clauses = o.postposed_clauses;
   co.human_repeat = o.human_repeat;
   co.synthetic = o.synthetic;
   co.synthetic_composition_rate = o.synthetic_composition_rate;
@@ -288,6 +289,7 @@ int train_lifted(const train_options& o, std::ostream& log) {
       << ": " << corp.human_rows << " human rows (" << corp.skipped_rows << " skipped), "
       << corp.synthetic << " synthetic (" << corp.grammar_synthetic << " from the grammar, "
       << corp.dropped_leaks << " dropped as held-out instances), "
+      << corp.postposed << " with the opening clause last, "
       << corp.validation.size() << " validation, " << ex.size() << " examples per epoch, vocabulary "
       << vocab.size() << "\n";
 
@@ -353,6 +355,7 @@ int train_lifted(const train_options& o, std::ostream& log) {
   if (o.either > 0) meta["either"] = std::to_string(o.either);
   if (o.clause_lists) meta["clause_lists"] = "1";
   if (o.period_lists) meta["period_lists"] = "1";
+  if (o.postposed_clauses) meta["postposed_clauses"] = "1";
   if (o.reversed_lists) meta["reversed_lists"] = "1";
   meta["human_repeat"] = std::to_string(o.human_repeat);
   meta["train_seconds"] = std::to_string(static_cast<int>(total_s));

@@ -14,6 +14,7 @@
 #include <string_view>
 #include <unordered_set>
 
+#include "lang2ltl/data/clause_order.hh"
 #include "lang2ltl/data/splits.hh"
 
 namespace lang2ltl::data {
@@ -1134,6 +1135,9 @@ struct synthesizer::impl {
     const std::size_t k = is_counted(p) ? 1 : static_cast<std::size_t>(n);
     const auto letters = draw_letters(k, pool, rng);
     auto r = render(p, n, letters, {tag::imp, tag::neg, tag::decl}, rng);
+    if (opts.postposed_clauses > 0 && chance(rng, opts.postposed_clauses)) {
+      if (auto moved = postpose_opening_clauses(r.tokens); !moved.empty()) r.tokens = std::move(moved);
+    }
     add_fillers(r.tokens, r.t, rng);
     lifted_example e;
     e.pattern_type = std::string(ltl::pattern_name(p));
@@ -1324,6 +1328,8 @@ synthesizer::synthesizer(synth_options options) : impl_(std::make_unique<impl>()
   }
   if (!(o.reused_places >= 0 && o.reused_places <= 1))
     throw std::invalid_argument("synthetic: reused_places must lie in [0, 1]");
+  if (!(o.postposed_clauses >= 0 && o.postposed_clauses <= 1))
+    throw std::invalid_argument("synthetic: postposed_clauses must lie in [0, 1]");
   if (o.max_parts < 2 || o.max_parts > 3) o.max_parts = std::clamp(o.max_parts, 2, 3);
   for (const auto& [type, n] : o.exclude_pattern_n) {
     const auto p = ltl::pattern_from_name(type);

@@ -241,6 +241,39 @@ TEST(synthetic, the_share_of_later_parts_naming_only_earlier_places_is_an_option
   EXPECT_THROW(synthesizer{bad}, std::invalid_argument);
 }
 
+TEST(synthetic, opening_clauses_can_come_last_with_the_same_formula) {
+  // synth_options::postposed_clauses: at 1 every form that opens with a clause ("as soon as you
+  // reach a , go to b") has it last instead
+  const auto draw = [](double chance) {
+    synth_options o;
+    o.only_types = {"prompt_reaction", "delayed_reaction", "future_avoidance"};
+    o.postposed_clauses = chance;
+    return synthesizer(o).generate(400, 5);
+  };
+  const auto plain = draw(0.0), moved = draw(1.0);
+  const auto opens_with_a_clause = [](const std::string& u) {
+    for (const char* s : {"whenever ", "every time ", "each time ", "as soon as ", "once ",
+                          "after ", "if "})
+      if (u.rfind(s, 0) == 0) return true;
+    return false;
+  };
+  int opening_before = 0, opening_after = 0, later = 0;
+  for (const auto& e : plain) opening_before += opens_with_a_clause(e.utterance);
+  for (const auto& e : moved) {
+    opening_after += opens_with_a_clause(e.utterance);
+    // the formula is the pattern's over the same places, whatever the order of mention
+    EXPECT_EQ(e.ltl, expected_lbt(e)) << e.utterance;
+    for (const char* s : {" whenever ", " as soon as ", " once you ", " each time "})
+      later += e.utterance.find(s) != std::string::npos;
+  }
+  EXPECT_GT(opening_before, 50);
+  EXPECT_LT(opening_after, opening_before / 4);  // fillers may still open with "if you can"
+  EXPECT_GT(later, 50);
+  synth_options bad;
+  bad.postposed_clauses = -0.1;
+  EXPECT_THROW(synthesizer{bad}, std::invalid_argument);
+}
+
 TEST(synthetic, matches_the_dataset_formulas_letter_for_letter) {
   // With the CSV's letters in order, every (pattern, n) of the CSV gets the CSV's formula.
   std::ifstream in(std::string(L2L_SHARED_DIR) +

@@ -144,6 +144,46 @@ TEST(LiftedCorpus, PeriodVariantsTakeAChainedPlaceOutOrPutOneIn) {
                                       "ordered_visit @2 @1 @0 ;"), 4, v));
 }
 
+TEST(LiftedCorpus, PostposedRowsKeepTheirFormulaAndSpareTheValidationRows) {
+  const std::string data_dir = std::string(L2L_SHARED_DIR) + "/data";
+  corpus_options o;
+  o.split = "utt_0.2_1";
+  o.compositions = 0;
+  o.validation = 200;
+  o.postposed_clauses = true;
+  const auto c = build_corpus(data_dir, o);
+  ASSERT_GT(c.postposed, 10u);
+  o.postposed_clauses = false;
+  const auto plain = build_corpus(data_dir, o);
+  EXPECT_EQ(plain.postposed, 0u);
+  EXPECT_EQ(c.human_rows, plain.human_rows);
+  // a program with its slots renamed in order of appearance: the formula up to place names
+  const auto by_appearance = [](std::vector<std::string> program) {
+    std::map<std::string, std::string> name;
+    for (auto& t : program)
+      if (t[0] == '@') t = name.emplace(t, "@" + std::to_string(name.size())).first->second;
+    return program;
+  };
+  std::set<std::vector<std::string>> sources;
+  std::map<std::string, std::set<std::vector<std::string>>> programs;
+  for (const auto& e : plain.examples) {
+    sources.insert(e.source);
+    programs[e.pattern].insert(by_appearance(e.program));
+  }
+  std::set<std::vector<std::string>> validation;
+  for (const auto& r : c.validation) validation.insert(nlp::tokenize_lifted(r.utterance).tokens);
+  std::size_t added = 0;
+  for (const auto& e : c.examples) {
+    if (sources.count(e.source)) continue;
+    ++added;
+    EXPECT_FALSE(e.human);
+    EXPECT_FALSE(validation.count(e.source)) << joined(e.source);
+    // a training row's formula, its places renamed by their new order of mention
+    EXPECT_TRUE(programs[e.pattern].count(by_appearance(e.program))) << joined(e.source);
+  }
+  EXPECT_GE(added, c.postposed);  // each is repeated like a human row
+}
+
 TEST(LiftedCorpus, ACompositionThatIsAHeldOutFormulaLeaks) {
   data::held_out h;
   h.pattern_n = {{"visit", 2}, {"visit", 1}, {"ordered_visit", 2}};
@@ -217,6 +257,7 @@ void expect_no_held_out_formula(const std::string& split, nlp::target_style styl
   o.synthetic = scaled_count();
   o.clause_lists = true;
   o.period_lists = true;
+  o.postposed_clauses = true;
   const auto c = build_corpus(data_dir, o);
   ASSERT_GT(c.synthetic, static_cast<std::size_t>(o.compositions)) << split;
 

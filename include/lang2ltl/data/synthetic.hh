@@ -40,6 +40,11 @@ struct synth_options {
   /// Chance that a later part of two or more places of a composition names only places of
   /// earlier parts ("go to a then b , and once you have visited a , never go to b after that").
   double reused_places = 0.1;
+  /// Chance that a single-pattern command whose form opens with an adverbial clause ("once you
+  /// reach $1 , go to $2 right after") comes with that clause last instead ("go to $2 right
+  /// after once you reach $1"; data::postpose_opening_clauses). 0 draws nothing, so commands
+  /// stay those of earlier versions.
+  double postposed_clauses = 0.0;
   /// (pattern_type, n) pairs never to produce, alone or inside a composition. A pair also
   /// excludes every other pair whose formula is the same (visit 1 = lower_restricted 1 = F a).
   std::set<std::pair<std::string, int>> exclude_pattern_n;
