@@ -60,7 +60,12 @@ std::vector<std::string> postpose_opening_clauses(std::span<const std::string> t
     }
     std::size_t main = comma + 1;  // the main clause, without an opening "then"
     while (main < end && (is_mark(toks[main]) || toks[main] == "then")) ++main;
-    if (comma < end && main < end) {
+    // a main clause of several parts stays after its opening clause: "go to b next , and never
+    // go to b otherwise whenever you reach a" would leave open what "whenever" governs
+    const bool one_part = std::find(toks.begin() + static_cast<std::ptrdiff_t>(main),
+                                    toks.begin() + static_cast<std::ptrdiff_t>(end),
+                                    ",") == toks.begin() + static_cast<std::ptrdiff_t>(end);
+    if (comma < end && main < end && one_part) {
       out.insert(out.end(), toks.begin() + static_cast<std::ptrdiff_t>(main),
                  toks.begin() + static_cast<std::ptrdiff_t>(end));
       out.insert(out.end(), toks.begin() + static_cast<std::ptrdiff_t>(begin),

@@ -46,8 +46,12 @@ TEST(ClauseOrder, TokensKeepTheirMarksAndLoseAnOpeningThen) {
   EXPECT_EQ(postpose_opening_clauses(words("if you go to a , then you must go to b later")),
             words("you must go to b later if you go to a"));
   EXPECT_EQ(postpose_opening_clauses(
-                words("go to a . once you reach b , go to c right after , and never go to d")),
-            words("go to a . go to c right after , and never go to d once you reach b"));
+                words("go to a . once you reach b , go to c right after . and never go to d")),
+            words("go to a . go to c right after once you reach b . and never go to d"));
+  // a main clause of several parts stays where it is
+  EXPECT_TRUE(postpose_opening_clauses(
+                  words("whenever you reach a , go to b next , and never go to b otherwise"))
+                  .empty());
 }
 
 }  // namespace

@@ -20,7 +20,10 @@ namespace lang2ltl::data {
 /// ",") that opens with a subordinator ("if", "once", "as soon as", "whenever", "when", "after",
 /// "before", "until", "unless", "while", "only after", ...) and whose opening clause ends at a
 /// comma followed by more words comes out as its main clause, then the opening clause; a "then"
-/// that opened the main clause is dropped. A comma followed by a placeholder letter, or by "and"
+/// that opened the main clause is dropped. A main clause with a comma of its own ("go to b next
+/// , and never go to b otherwise") is left in place: put last, the opening clause would seem
+/// to govern only its last part, or the main clause's first part would read as a separate
+/// command. A comma followed by a placeholder letter, or by "and"
 /// / "or" and one, continues a list inside the clause ("before visiting b , c , and d , visit
 /// a"). The marks are kept, except the comma that ended the clause. Empty when no sentence opens
 /// so.
