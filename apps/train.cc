@@ -17,7 +17,8 @@ namespace {
 struct train_args {
   std::string split, out, work, data, fixture_dir, style = "macro", factored = "none";
   bool resume = false, no_progress = false, clause_lists = false, period_lists = false,
-       postposed_clauses = false, reversed_lists = false, operator_factors = false, open_untargeted = false, channel = false;
+       postposed_clauses = false, reversed_lists = false, operator_factors = false,
+       open_untargeted = false, channel = false;
   int threads = 1, epochs = 8, batch = 64, compositions = 1000, repeat = 2;
   int synthetic = 10000, min_type = 120, validation = 0;
   float short_parts = 0, shared_places = 0, either = 0, open_bias = 0,

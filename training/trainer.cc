@@ -288,9 +288,9 @@ int train_lifted(const train_options& o, std::ostream& log) {
   log << "lifted corpus" << (o.split.empty() ? std::string(" (all human data)") : " (split " + o.split + ")")
       << ": " << corp.human_rows << " human rows (" << corp.skipped_rows << " skipped), "
       << corp.synthetic << " synthetic (" << corp.grammar_synthetic << " from the grammar, "
-      << corp.dropped_leaks << " dropped as held-out instances), "
-      << corp.postposed << " with the opening clause last, "
-      << corp.validation.size() << " validation, " << ex.size() << " examples per epoch, vocabulary "
+      << corp.dropped_leaks << " dropped as held-out instances), ";
+  if (o.postposed_clauses) log << corp.postposed << " rows with their opening clause last, ";
+  log << corp.validation.size() << " validation, " << ex.size() << " examples per epoch, vocabulary "
       << vocab.size() << "\n";
 
   const auto n_program = static_cast<int>(nlp::program_tokens().size());

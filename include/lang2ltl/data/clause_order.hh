@@ -23,10 +23,9 @@ namespace lang2ltl::data {
 /// that opened the main clause is dropped. A main clause with a comma of its own ("go to b next
 /// , and never go to b otherwise") is left in place: put last, the opening clause would seem
 /// to govern only its last part, or the main clause's first part would read as a separate
-/// command. A comma followed by a placeholder letter, or by "and"
-/// / "or" and one, continues a list inside the clause ("before visiting b , c , and d , visit
-/// a"). The marks are kept, except the comma that ended the clause. Empty when no sentence opens
-/// so.
+/// command. A comma followed by a placeholder letter, or by "and" / "or" and one, continues a
+/// list inside the clause ("before visiting b , c , and d , visit a"). The marks are kept,
+/// except the comma that ended the clause. Empty when no sentence opens so.
 std::vector<std::string> postpose_opening_clauses(std::span<const std::string> tokens);
 
 /// The same on text, such as a row of the dataset's punctuated CSV: words are runs of letters,
