@@ -139,6 +139,10 @@ struct word_info {
   /// Under a negation in the expression ("the hallway without paintings", "with no door"):
   /// evidence against the landmarks it matches, none for them.
   bool negated = false;
+  /// A word of a street of the map after "on", "at" or "along" ("the restaurant on Kinross
+  /// Avenue"): it says where the landmark is, so it matches streets, not names ("Kinross
+  /// Building North").
+  bool on_street = false;
 };
 
 std::string canonical_colour(std::string_view w) {
@@ -174,6 +178,7 @@ struct grounder::index {
     std::vector<std::string> normalized_names;
     std::vector<std::vector<std::string>> name_tokens;  ///< lower-case rer tokens of each name
     std::vector<lm_word> words;
+    std::vector<std::uint32_t> street_words;  ///< the words of its addr:street
     std::vector<std::string> colours, materials, cuisines;
     std::size_t num_name_words = 0;
   };
@@ -306,6 +311,20 @@ struct grounder::index {
   /// A span's content words (with compound parts when a word is unknown).
   std::vector<word_info> content(std::string_view text) const {
     auto ws = words_of(text);
+    // The words of "on|at|along <street of the map>", the longest street first.
+    std::vector<bool> street_word(ws.size(), false);
+    for (std::size_t k = 0; k + 1 < ws.size(); ++k) {
+      if (ws[k] != "on" && ws[k] != "at" && ws[k] != "along") continue;
+      const std::size_t from = k + 1 < ws.size() && ws[k + 1] == "the" ? k + 2 : k + 1;
+      for (std::size_t to = ws.size(); to > from; --to) {
+        std::string street;
+        for (std::size_t i = from; i < to; ++i) street += (i > from ? " " : "") + ws[i];
+        if (std::find(streets.begin(), streets.end(), street) == streets.end()) continue;
+        for (std::size_t i = from; i < to; ++i) street_word[i] = true;
+        k = to - 1;
+        break;
+      }
+    }
     std::vector<word_info> out;
     bool negated = false;
     for (std::size_t k = 0; k < ws.size(); ++k) {
@@ -326,9 +345,11 @@ struct grounder::index {
       if (in(k_stop, w) && !named_it) continue;
       out.push_back(make_info(w));
       out.back().negated = negated;
+      out.back().on_street = street_word[k];
       const word_info& x = out.back();
-      if (x.lemmas.empty() && x.vec < 0 && res.lex && w.size() >= 6) {
-        // Unknown compound: split into two known words ("bookrack" -> book + rack).
+      if (x.lemmas.empty() && x.vec < 0 && res.lex && w.size() >= 6 && !street_word[k]) {
+        // Unknown compound: split into two known words ("bookrack" -> book + rack); not a
+        // street's word, which is the street's whole.
         for (std::size_t cut = 3; cut + 3 <= w.size(); ++cut) {
           std::string l = w.substr(0, cut), r = w.substr(cut);
           if (res.lex->is_lemma(l) && res.lex->is_lemma(r)) {
@@ -438,6 +459,7 @@ grounder::grounder(const maps::semantic_map& map, resources res, grounder_option
         if (in(k_colors, w)) e.colours.push_back(canonical_colour(w));
         if (in(k_materials, w)) e.materials.push_back(w);
         if (k == "addr:street") {
+          if (!in(k_stop, w)) e.street_words.push_back(ix.intern(w));
           auto ns = normalized(v);
           if (std::find(ix.streets.begin(), ix.streets.end(), ns) == ix.streets.end()) ix.streets.push_back(ns);
         }
@@ -504,9 +526,13 @@ std::vector<candidate> grounder::rank(std::string_view expression) const {
   for (std::size_t l = 0; l < n; ++l)
     for (std::size_t w = 0; w < words.size(); ++w) {
       float best = 0;
-      for (const auto& lw : ix.entries[l].words)
-        best = std::max(best, lw.field == 3 ? (sim(w, lw.vocab) >= 0.85f ? 0.7f * sim(w, lw.vocab) : 0.f)
-                                            : sim(w, lw.vocab));
+      if (words[w].on_street) {  // a street's word matches the landmark's street only
+        for (const auto id : ix.entries[l].street_words) best = std::max(best, sim(w, id));
+      } else {
+        for (const auto& lw : ix.entries[l].words)
+          best = std::max(best, lw.field == 3 ? (sim(w, lw.vocab) >= 0.85f ? 0.7f * sim(w, lw.vocab) : 0.f)
+                                              : sim(w, lw.vocab));
+      }
       match[w * n + l] = best;
     }
   // Words that fit many landmarks ("street", "restaurant") say less.
@@ -536,7 +562,7 @@ std::vector<candidate> grounder::rank(std::string_view expression) const {
       ++name_words;
       float best = 0;
       for (std::size_t w = 0; w < words.size(); ++w)
-        if (!words[w].negated) best = std::max(best, sim(w, lw.vocab));
+        if (!words[w].negated && !words[w].on_street) best = std::max(best, sim(w, lw.vocab));
       name_cover += best;
     }
     name_cover = name_words ? name_cover / static_cast<double>(name_words) : 0;

@@ -254,6 +254,29 @@ TEST(Reg, AnItOfficeIsNotAPronoun) {
   EXPECT_EQ(best(g, "the post office"), "The UPS Store");
 }
 
+// "on <street>" says where a landmark is: the street's words match streets, not a building
+// named after the street.
+TEST(Reg, AStreetAfterOnMatchesStreetsNotNames) {
+  if (!have_resources()) GTEST_SKIP() << "run scripts/setup-lexicon.sh";
+  maps::semantic_map m("city");
+  m.add_landmark("Marlowe Hall North", {{"building", "yes"}, {"addr:street", "Marlowe Avenue"}});
+  m.add_landmark("Marlowe Hall South", {{"building", "yes"}, {"addr:street", "Marlowe Avenue"}});
+  m.add_landmark("Blue Heron", {{"amenity", "restaurant"}, {"addr:street", "Marlowe Avenue"}});
+  m.add_landmark("Tansy Tutoring", {{"amenity", "school"}, {"addr:street", "Quarrybrook Drive"}});
+  m.add_landmark("Quarrybrook Hall", {{"building", "yes"}, {"addr:street", "Quarrybrook Drive"}});
+  m.add_landmark("Ellery Books", {{"shop", "books"}, {"addr:street", "Quarrybrook Drive"}});
+  grounder g(m, shared_resources());
+  auto r = g.ground("the restaurant on Marlowe Avenue");
+  EXPECT_EQ(r.result, outcome::grounded);
+  EXPECT_EQ(r.best.key, "Blue Heron");
+  auto s = g.ground("the school on Quarrybrook Drive");
+  EXPECT_EQ(s.result, outcome::grounded);
+  EXPECT_EQ(s.best.key, "Tansy Tutoring");
+  // Without "on", the same words still name the building.
+  EXPECT_EQ(g.ground("Marlowe Hall North").best.key, "Marlowe Hall North");
+  EXPECT_EQ(best(g, "the hall on Quarrybrook Drive"), "Quarrybrook Hall");
+}
+
 /// Held-out city commands (lifted evaluation rows over the held-out databases) with the map.
 struct held_out_set {
   std::vector<rer::database> dbs;
