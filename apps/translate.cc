@@ -52,7 +52,7 @@ int run_lifted(const translate_args& a) {
         alternatives.push_back({{"ltl", alt.ltl}, {"log_prob", alt.log_prob}});
       nlohmann::json j{{"command", cmd}, {"lifted", {{"command", cmd}, {"ltl", t.ltl}}},
                        {"program", t.program}, {"log_prob", t.log_prob},
-                       {"alternatives", alternatives}};
+                       {"alternatives", alternatives}, {"backed_off", t.backed_off}};
       if (!t.clauses.empty()) {
         j["clauses"] = t.clauses;
         j["sentence_ltl"] = t.sentence_ltl;

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <unordered_map>
 
@@ -23,8 +24,10 @@
 
 #include "lang2ltl/automata/equivalence.hh"
 #include "lang2ltl/ltl/parse.hh"
+#include "lang2ltl/ltl/recognize.hh"
 #include "lang2ltl/model/weights.hh"
 #include "lang2ltl/nlp/embeddings.hh"
+#include "lang2ltl/nlp/pattern_classifier.hh"
 #include "macro_factors.hh"
 #include "oov_map.hh"
 #include "train_lifted.hh"
@@ -112,6 +115,9 @@ int eval_splits(const std::string& data_dir, const std::string& model_pattern,
     const bool stats = std::getenv("L2L_BEAM_STATS") != nullptr;
     const bool show_beam = stats && std::getenv("L2L_SHOW_BEAM") != nullptr;
     long in_beam = 0;
+    std::unique_ptr<std::ofstream> dump;
+    if (const char* d = std::getenv("L2L_DUMP_BEAMS"))
+      dump = std::make_unique<std::ofstream>(std::string(d) + "/" + split + ".tsv");
     for (const auto& r : rows) {
       auto it = memo.find(r.utterance);
       if (it == memo.end())
@@ -137,6 +143,24 @@ int eval_splits(const std::string& data_dir, const std::string& model_pattern,
         x->ok += good;
         x->paper += r.t5_tcd_correct;
         x->n += 1;
+      }
+      if (dump) {  // every row's readings, for offline reranking studies
+        auto kinds = [&](const std::string& ltl) {
+          std::string k;
+          auto f = ltl::parse_lbt(ltl);
+          if (f.ok())
+            for (const auto& in : ltl::recognize_single(f.value)) {
+              auto s = ltl::to_string(in);
+              s = s.substr(0, s.find('('));
+              if (k.find(s) == std::string::npos) k += (k.empty() ? "" : ",") + s;
+            }
+          return k.empty() ? std::string("other") : k;
+        };
+        *dump << split << "\t" << r.pattern_type << "\t" << r.nprops << "\t" << r.utterance;
+        *dump << "\t" << reading.log_prob << " " << good << " " << kinds(reading.ltl);
+        for (const auto& a : reading.alternatives)
+          *dump << "\t" << a.log_prob << " " << same(a.ltl) << " " << kinds(a.ltl);
+        *dump << "\n";
       }
       if (!good && std::getenv("L2L_SHOW_ERRORS"))
         std::cout << "WRONG\t" << r.pattern_type << "\t" << r.utterance << "\t" << reading.ltl
@@ -244,6 +268,40 @@ int main(int argc, char** argv) {
       auto tr = nlp::load_lifted_translator(argv[2]);  // checks it loads
       std::cerr << "wrote " << argv[2] << ": ensemble of " << tr.ensemble_size() << ", "
                 << tr.channel_size() << " channel network(s)\n";
+      return 0;
+    }
+    if (what == "classifier" && argc >= 5) {
+      // classifier OUT MODEL CORPUS [EPOCHS] : MODEL with an arity-free pattern classifier
+      // (nlp/pattern_classifier.hh) trained on CORPUS (a training run's WORK/corpus.tsv: pattern,
+      // n, command tokens, program tokens) in place of any it had
+      std::vector<nlp::pattern_example> examples;
+      std::ifstream in(argv[4]);
+      if (!in) throw std::invalid_argument(std::string("cannot read ") + argv[4]);
+      auto words = [](const std::string& text) {
+        std::vector<std::string> v;
+        std::istringstream ws(text);
+        for (std::string x; ws >> x;) v.push_back(x);
+        return v;
+      };
+      for (std::string l; std::getline(in, l);) {
+        std::vector<std::string> f;
+        std::istringstream ls(l);
+        for (std::string x; std::getline(ls, x, '\t');) f.push_back(x);
+        if (f.size() != 4) throw std::invalid_argument(std::string(argv[4]) + ": a line without 4 fields");
+        examples.push_back({words(f[2]), words(f[3])});
+      }
+      nlp::pattern_classifier_options co;
+      if (argc > 5) co.epochs = std::stoi(argv[5]);
+      const auto cls = nlp::train_pattern_classifier(examples, co);
+      std::vector<model::weights> members;
+      for (auto& m : model::ensemble_members(model::load_weights(argv[3])))
+        if (!nlp::is_pattern_classifier(m)) members.push_back(std::move(m));
+      members.push_back(cls.to_weights());
+      model::save_weights(model::make_ensemble(std::move(members)), argv[2]);
+      auto tr = nlp::load_lifted_translator(argv[2]);  // checks it loads
+      std::cerr << "wrote " << argv[2] << ": ensemble of " << tr.ensemble_size() << " and a pattern "
+                << "classifier of " << cls.classes().size() << " classes, trained on "
+                << examples.size() << " examples\n";
       return 0;
     }
     if (what == "member" && argc == 5) {

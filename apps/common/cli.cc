@@ -70,6 +70,14 @@ void add_reading_options(CLI::App* app, nlp::decode_options& decode, bool with_b
                   "(0: the search's own order)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 10.0));
+  app->add_option_function<std::string>(
+         "--pattern-backoff",
+         [&decode](const std::string& v) { decode.pattern_backoff = v == "on"; },
+         "with a pattern classifier in the model file, rescore the beam's readings by its "
+         "probability of their patterns when one of them has a number of places the networks "
+         "never trained on (on, the default), or never (off)")
+      ->check(CLI::IsMember({"on", "off"}))
+      ->default_str(decode.pattern_backoff ? "on" : "off");
 }
 
 }  // namespace lang2ltl::apps

@@ -41,8 +41,8 @@ std::string read_file_or_stdin(const std::string& path);
 std::string project_home();
 
 /// Adds the lifted translator's reading options to `app`, each writing its field of `decode`:
-/// `--beam` (when `with_beam`), `--clause-margin`, `--likeliest program|language` and
-/// `--channel-weight`.
+/// `--beam` (when `with_beam`), `--clause-margin`, `--likeliest program|language`,
+/// `--channel-weight` and `--pattern-backoff on|off`.
 void add_reading_options(CLI::App* app, nlp::decode_options& decode, bool with_beam = true);
 
 /// Each subcommand registers itself on the root app and sets `run` to its body.

@@ -54,13 +54,17 @@ lifted_translator::lifted_translator(model::weights&& w) {
 // before a token was appended cannot join one trained after.
 void lifted_translator::add_networks(std::vector<std::shared_ptr<const model::weights>> parts) {
   for (auto& part : parts) {
-    if (is_channel_model(*part))
+    if (is_channel_model(*part)) {
       channels_.emplace_back(std::move(part));
-    else
+    } else if (is_pattern_classifier(*part)) {
+      if (classifier_)
+        throw error(error::kind::model, "weights: more than one pattern classifier");
+      classifier_.emplace(*part);
+    } else
       members_.emplace_back(std::move(part));
   }
   if (members_.empty())
-    throw error(error::kind::model, "weights: a channel network alone translates nothing");
+    throw error(error::kind::model, "weights: a channel network or a pattern classifier alone translates nothing");
   for (const auto& m : members_)
     if (m.net.config().vocab_out != members_.front().net.config().vocab_out)
       throw error(error::kind::model,
@@ -157,7 +161,10 @@ std::optional<lifted_translation> lifted_translator::read_by_clauses(
     });
   }
   if (!c || c->ltl == whole.ltl) return std::nullopt;
-  c->sentence_margin = whole.log_prob - score(cmd, c->program, options);
+  float c_score = score(cmd, c->program, options);
+  if (whole.backed_off)  // scored as the sentence's readings were
+    c_score += classifier_->log_probability(classifier_->probabilities(cmd.tokens), c->program);
+  c->sentence_margin = whole.log_prob - c_score;
   if (checked && !(c->sentence_margin <= options.clause_margin)) return std::nullopt;
   c->sentence_ltl = whole.ltl;
   return c;
@@ -219,7 +226,16 @@ lifted_translation lifted_translator::translate_whole(const tokenized_command& c
     if (!f.ok()) throw error(error::kind::internal, "decoded program does not expand: " + f.message());
     readings.push_back({std::move(f.value), d.log_prob + channel_term(cmd, d.tokens, options)});
   }
-  if (reranks(options)) {  // best first by the new scores
+  bool rescored = reranks(options);
+  const bool backed_off =
+      classifier_ && options.pattern_backoff && classifier_->backs_off(programs);
+  if (backed_off) {
+    const auto probs = classifier_->probabilities(cmd.tokens);
+    for (std::size_t i = 0; i < readings.size(); ++i)
+      readings[i].log_prob += classifier_->log_probability(probs, programs[i]);
+    rescored = true;
+  }
+  if (rescored) {  // best first by the new scores
     std::vector<std::size_t> order(readings.size());
     std::iota(order.begin(), order.end(), std::size_t{0});
     std::stable_sort(order.begin(), order.end(), [&](auto x, auto y) {
@@ -236,6 +252,7 @@ lifted_translation lifted_translator::translate_whole(const tokenized_command& c
   r.ltl = readings[chosen].ltl;
   r.program = std::move(programs[chosen]);
   r.log_prob = readings[chosen].log_prob;
+  r.backed_off = backed_off;
   for (const auto& x : readings) {
     const bool seen = x.ltl == r.ltl || std::any_of(r.alternatives.begin(), r.alternatives.end(),
                                                     [&](const auto& a) { return a.ltl == x.ltl; });

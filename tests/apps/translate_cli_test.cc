@@ -151,6 +151,29 @@ TEST(TranslateCli, ChannelWeightReranksWithAChannelNetwork) {
   EXPECT_EQ(n["lifted"]["ltl"], "F & a F b");
 }
 
+// The shipped formula-fold-0 file trains no five-place visit in any order (its held-out
+// formula): the networks read the command as patrolling, and its pattern classifier, asked
+// because the beam holds a five-place visit, puts the visit first.
+TEST(TranslateCli, PatternBackoffRescoresReadingsOfUntrainedArity) {
+  const std::string cmd =
+      " --split ltl_formula_9_42_fold0 --lifted --json 'you must visit a b c d h but it can be "
+      "done in any order'";
+  const auto on = run_cli(cmd, false);
+  const auto off = run_cli("--pattern-backoff off" + cmd, false);
+  ASSERT_EQ(on.status, 0) << on.out;
+  ASSERT_EQ(off.status, 0) << off.out;
+  const auto n = nlohmann::json::parse(on.out), f = nlohmann::json::parse(off.out);
+  EXPECT_EQ(n["lifted"]["ltl"], "& F a & F b & F c & F d F h");
+  EXPECT_EQ(n["backed_off"], true);
+  EXPECT_EQ(f["lifted"]["ltl"], "& G F a & G F b & G F c & G F d G F h");
+  EXPECT_EQ(f["backed_off"], false);
+  // in the networks' support nothing changes
+  const auto seen = run_cli(" --split ltl_formula_9_42_fold0 --lifted --json 'go to a'", false);
+  ASSERT_EQ(seen.status, 0) << seen.out;
+  EXPECT_EQ(nlohmann::json::parse(seen.out)["backed_off"], false);
+  EXPECT_EQ(run_cli("--pattern-backoff maybe" + cmd, false).status, 2);
+}
+
 TEST(TranslateCli, LiftedBatchKeepsBlankLines) {
   const auto f = temp_file("lifted.txt", "go to a\n\nvisit b\n");
   auto r = run_cli("--lifted --batch " + f, false);

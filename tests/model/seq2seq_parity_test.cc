@@ -91,6 +91,7 @@ TEST(Seq2seqParity, PerturbedWeightsAreDetected) {
 // The shipped default model's widths are several SIMD packets, unlike the tiny model's.
 TEST(Seq2seqParity, StepsGiveTheSameBitsWhereverTheStateLies) {
   auto members = ensemble_members(load_weights(std::string(L2L_SOURCE_DIR) + "/models/lifted_default.l2lw"));
+  std::erase_if(members, [](const auto& m) { return m.meta.count("dec_hidden") == 0; });  // the classifier
   auto widest = std::max_element(members.begin(), members.end(), [](const auto& x, const auto& y) {
     return x.meta_int("dec_hidden") < y.meta_int("dec_hidden");
   });

@@ -40,6 +40,13 @@ struct decode_options {
   /// validation sentences held out of both networks' training (docs/training.md, "Reranking
   /// with a channel network"). A file without a channel network is read as before.
   float channel_weight = 0.3f;
+  /// The lifted translator's too, with a pattern classifier in the model file
+  /// (nlp/pattern_classifier.hh): when the beam holds a reading of a known pattern at a number
+  /// of places no training program had, each reading's score gains the classifier's
+  /// log-probability of its pattern, and the readings are ranked by that. The networks tie a
+  /// pattern to the numbers of places they saw it with; the classifier reads every place list
+  /// alike. docs/training.md, "The arity-free pattern classifier".
+  bool pattern_backoff = true;
 };
 
 /// A decoded program (token ids without <s> / </s>) and its log-probability under the model

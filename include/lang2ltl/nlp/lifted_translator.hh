@@ -19,6 +19,7 @@
 #include "lang2ltl/model/weights.hh"
 #include "lang2ltl/nlp/channel.hh"
 #include "lang2ltl/nlp/decode.hh"
+#include "lang2ltl/nlp/pattern_classifier.hh"
 #include "lang2ltl/nlp/readings.hh"
 #include "lang2ltl/nlp/tokenizer.hh"
 #include "lang2ltl/nlp/word_table.hh"
@@ -52,6 +53,11 @@ struct lifted_translation {
   std::vector<std::string> clauses;
   std::string sentence_ltl;
   float sentence_margin = 0;
+  /// The file's pattern classifier rescored the whole sentence's readings: the beam held a
+  /// reading of a known pattern at a number of places no training program had
+  /// (`pattern_classifier::backs_off`, `decode_options::pattern_backoff`); `log_prob` and the
+  /// alternatives' include its log-probability of their patterns.
+  bool backed_off = false;
 };
 
 class lifted_translator {
@@ -83,6 +89,9 @@ class lifted_translator {
   /// Channel networks in the file (members of metadata `model` = lifted_channel), which rerank
   /// the finished readings (`decode_options::channel_weight`); not counted in `ensemble_size`.
   std::size_t channel_size() const noexcept { return channels_.size(); }
+  /// Whether the file has a pattern classifier (a member of metadata `model` =
+  /// pattern_classifier, nlp/pattern_classifier.hh); at most one.
+  bool has_pattern_classifier() const noexcept { return classifier_.has_value(); }
 
  private:
   struct member {
@@ -126,6 +135,7 @@ class lifted_translator {
       const;
   std::vector<member> members_;
   std::vector<channel_model> channels_;
+  std::optional<pattern_classifier> classifier_;
 };
 
 /// Reads a model file (docs/formats/weights.md) and builds the translator. Throws
