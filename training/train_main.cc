@@ -299,6 +299,8 @@ int main(int argc, char** argv) {
       members.push_back(cls.to_weights());
       model::save_weights(model::make_ensemble(std::move(members)), argv[2]);
       auto tr = nlp::load_lifted_translator(argv[2]);  // checks it loads
+      if (!tr.has_pattern_classifier())
+        throw std::logic_error(std::string(argv[2]) + " lost its pattern classifier");
       std::cerr << "wrote " << argv[2] << ": ensemble of " << tr.ensemble_size() << " and a pattern "
                 << "classifier of " << cls.classes().size() << " classes, trained on "
                 << examples.size() << " examples\n";

@@ -60,11 +60,13 @@ void lifted_translator::add_networks(std::vector<std::shared_ptr<const model::we
       if (classifier_)
         throw error(error::kind::model, "weights: more than one pattern classifier");
       classifier_.emplace(*part);
-    } else
+    } else {
       members_.emplace_back(std::move(part));
+    }
   }
   if (members_.empty())
-    throw error(error::kind::model, "weights: a channel network or a pattern classifier alone translates nothing");
+    throw error(error::kind::model,
+                "weights: a channel network or a pattern classifier alone translates nothing");
   for (const auto& m : members_)
     if (m.net.config().vocab_out != members_.front().net.config().vocab_out)
       throw error(error::kind::model,

@@ -3,7 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <iterator>
+#include <cstdlib>
 #include <random>
 #include <sstream>
 #include <stdexcept>
@@ -115,10 +115,10 @@ std::vector<std::string> arity_free_words(std::span<const std::string> tokens) {
       out.push_back(w[i++]);
       continue;
     }
+    const auto joins = [](const std::string& x) { return x == "and" || x == "or" || x == ","; };
     std::size_t last = i;  // the last slot of the run that starts at i
     int slots = 0;
-    for (std::size_t j = i; j < w.size() && (w[j] == "@" || w[j] == "and" || w[j] == "or" || w[j] == ",");
-         ++j)
+    for (std::size_t j = i; j < w.size() && (w[j] == "@" || joins(w[j])); ++j)
       if (w[j] == "@") ++slots, last = j;
     out.emplace_back(slots >= 2 ? "@list" : "@");
     i = last + 1;
@@ -173,9 +173,9 @@ bool pattern_classifier::backs_off(std::span<const std::vector<std::string>> pro
     if (!sp || class_index(sp->first) < 0 || trained_on(sp->first, sp->second)) return false;
     // a pattern of fixed arity (two arguments, one place and a count) was trained on one
     // number of places: a reading that repeats a place is no new arity
-    const auto first = support_.lower_bound({sp->first, 0});
-    return first != support_.end() && first->first == sp->first && std::next(first) != support_.end() &&
-           std::next(first)->first == sp->first;
+    const auto arities = std::count_if(support_.begin(), support_.end(),
+                                       [&](const auto& s) { return s.first == sp->first; });
+    return arities >= 2;
   });
 }
 

@@ -101,7 +101,8 @@ class lifted_translator {
 
     explicit member(std::shared_ptr<const model::weights> weights);
   };
-  /// Sorts a file's networks into decoding members and channel networks, and checks them.
+  /// Sorts a file's members into decoding networks, channel networks and the pattern
+  /// classifier, and checks them.
   void add_networks(std::vector<std::shared_ptr<const model::weights>> parts);
   /// Each member's source ids for `cmd`, and the members with them (the spans point into `ids`).
   std::vector<std::vector<std::int32_t>> source_ids(const tokenized_command& cmd) const;
