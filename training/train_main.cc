@@ -259,10 +259,20 @@ int main(int argc, char** argv) {
     if (what == "ensemble" && argc >= 4) {
       // ensemble OUT IN... : one file whose members are the given models (decoded together);
       // an input that is itself an ensemble contributes each of its members
+      // (a file holds one pattern classifier: the first input's is kept)
       std::vector<model::weights> members;
+      bool classifier = false;
       for (int i = 3; i < argc; ++i)
-        for (auto& m : model::ensemble_members(model::load_weights(argv[i])))
+        for (auto& m : model::ensemble_members(model::load_weights(argv[i]))) {
+          if (nlp::is_pattern_classifier(m)) {
+            if (classifier) {
+              std::cerr << "left out the pattern classifier of " << argv[i] << "\n";
+              continue;
+            }
+            classifier = true;
+          }
           members.push_back(std::move(m));
+        }
       const model::weights out = model::make_ensemble(std::move(members));
       model::save_weights(out, argv[2]);
       auto tr = nlp::load_lifted_translator(argv[2]);  // checks it loads
