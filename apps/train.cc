@@ -18,7 +18,8 @@ struct train_args {
   std::string split, out, work, data, fixture_dir, style = "macro", factored = "none";
   bool resume = false, no_progress = false, clause_lists = false, period_lists = false,
        postposed_clauses = false, reversed_lists = false, operator_factors = false,
-       open_untargeted = false, channel = false;
+       open_untargeted = false, channel = false,
+       no_pattern_classifier = false;
   int threads = 1, epochs = 8, batch = 64, compositions = 1000, repeat = 2;
   int synthetic = 10000, min_type = 120, validation = 0;
   float short_parts = 0, shared_places = 0, either = 0, open_bias = 0,
@@ -119,6 +120,9 @@ command add_train(CLI::App& root) {
                    "train the channel network instead (program -> command, for reranking the "
                    "beam; default output models/channel_NAME.l2lw, joined to a model file with "
                    "`l2l-train ensemble`; docs/training.md, \"Reranking with a channel network\")");
+  lifted->add_flag("--no-pattern-classifier", args->no_pattern_classifier,
+                   "export the network alone, without the arity-free pattern classifier trained on "
+                   "the same corpus (docs/training.md, \"The arity-free pattern classifier\")");
   lifted->add_flag("--resume", args->resume, "continue from the checkpoint in --work");
   lifted->add_flag("--no-progress", args->no_progress, "no progress bar");
   auto rer = std::make_shared<command>(add_train_rer(*c.app));
@@ -143,6 +147,7 @@ command add_train(CLI::App& root) {
                      ? project_home() + "/build-train/" + (args->channel ? "channel_" : "") + name
                      : args->work;
     o.channel = args->channel;
+    o.pattern_classifier = !args->channel && !args->no_pattern_classifier;
     o.resume = args->resume;
     o.threads = args->threads;
     o.epochs = args->epochs;

@@ -293,11 +293,16 @@ int main(int argc, char** argv) {
         for (std::string x; ws >> x;) v.push_back(x);
         return v;
       };
+      std::size_t line = 0;
       for (std::string l; std::getline(in, l);) {
+        ++line;
         std::vector<std::string> f;
         std::istringstream ls(l);
         for (std::string x; std::getline(ls, x, '\t');) f.push_back(x);
-        if (f.size() != 4) throw std::invalid_argument(std::string(argv[4]) + ": a line without 4 fields");
+        if (f.size() != 4)
+          throw std::invalid_argument(std::string(argv[4]) + ":" + std::to_string(line) + ": " +
+                                      std::to_string(f.size()) + " tab-separated fields, expected 4 " +
+                                      "(pattern, n, command tokens, program tokens)");
         examples.push_back({words(f[2]), words(f[3])});
       }
       nlp::pattern_classifier_options co;
@@ -429,6 +434,7 @@ int main(int argc, char** argv) {
         if (k == "operator_factors") { o.operator_factors = std::stoi(a.substr(eq + 1)) != 0; continue; }
         if (k == "open_untargeted") { o.open_untargeted = std::stoi(a.substr(eq + 1)) != 0; continue; }
         if (k == "channel") { o.channel = std::stoi(a.substr(eq + 1)) != 0; continue; }
+        if (k == "classifier") { o.pattern_classifier = std::stoi(a.substr(eq + 1)) != 0; continue; }
         if (k == "open_bias") { o.open_bias = std::stof(a.substr(eq + 1)); continue; }
         if (k == "label_smoothing") { o.label_smoothing = std::stof(a.substr(eq + 1)); continue; }
         if (k == "dropout") { o.dropout = std::stof(a.substr(eq + 1)); continue; }

@@ -20,6 +20,7 @@
 #include "lang2ltl/ltl/parse.hh"
 #include "lang2ltl/model/weights.hh"
 #include "lang2ltl/nlp/lifted_translator.hh"
+#include "lang2ltl/nlp/pattern_classifier.hh"
 #include "lifted_corpus.hh"
 #include "macro_factors.hh"
 #include "oov_map.hh"
@@ -229,6 +230,20 @@ std::string join_lines(const std::vector<std::string>& v) {
   return s;
 }
 
+/// `net` and a pattern classifier trained on the corpus's examples, as one file of two members.
+model::weights with_pattern_classifier(model::weights net, const corpus& corp, std::ostream& log) {
+  std::vector<nlp::pattern_example> examples;
+  examples.reserve(corp.examples.size());
+  for (const auto& e : corp.examples) examples.push_back({e.source, e.program});
+  const auto cls = nlp::train_pattern_classifier(examples, nlp::pattern_classifier_options{});
+  log << "pattern classifier: " << cls.classes().size() << " classes, trained on " << examples.size()
+      << " examples\n";
+  std::vector<model::weights> members;
+  members.push_back(std::move(net));
+  members.push_back(cls.to_weights());
+  return model::make_ensemble(std::move(members));
+}
+
 }  // namespace
 
 int train_lifted(const train_options& o, std::ostream& log) {
@@ -236,6 +251,8 @@ int train_lifted(const train_options& o, std::ostream& log) {
     throw error(error::kind::input, "channel: the factored output and open macros are the forward network's");
   if (o.open_bias != 0.0f && !o.open_untargeted)
     throw error(error::kind::input, "open bias: needs the untargeted tokens left out of the loss (open_untargeted)");
+  if (o.channel && o.pattern_classifier)
+    throw error(error::kind::input, "channel: the pattern classifier goes with the forward network");
   torch::manual_seed(static_cast<std::uint64_t>(o.seed));
   torch::set_num_threads(std::max(1, o.threads));
   corpus_options co;
@@ -513,6 +530,7 @@ int train_lifted(const train_options& o, std::ostream& log) {
   net->eval();
   auto meta = make_meta(total_s);
   auto w = exported(meta);
+  if (o.pattern_classifier) w = with_pattern_classifier(std::move(w), corp, log);
   if (auto parent = fs::path(o.out).parent_path(); !parent.empty()) fs::create_directories(parent);
   model::save_weights(w, o.out);
   log << "wrote " << o.out << " (" << w.num_parameters() << " parameters) after "
