@@ -18,5 +18,6 @@ command add_train(CLI::App& root);
 /// `train rer`, added under `train` by add_train.
 command add_train_rer(CLI::App& train);
 command add_serve(CLI::App& root);
+command add_model(CLI::App& root);
 
 }  // namespace lang2ltl::apps

@@ -14,7 +14,8 @@ int main(int argc, char** argv) {
   root.set_version_flag("--version", "lang2ltl 0.1.0");
   std::vector<command> commands{add_translate(root), add_plan(root),   add_equiv(root),
                                 add_automaton(root), add_patterns(root), add_eval(root),
-                                add_data(root),      add_train(root),  add_serve(root)};
+                                add_data(root),      add_train(root),  add_serve(root),
+                                add_model(root)};
   for (auto& c : commands) c.app->footer(std::string(exit_codes_help));
   try {
     root.parse(argc, argv);

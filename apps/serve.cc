@@ -289,8 +289,11 @@ struct service {
   std::string health() const {
     json warnings = json::array();
     for (const auto& w : parts->warnings) warnings.push_back(w);
-    return json{
-        {"status", "ok"}, {"version", "0.1.0"}, {"maps", maps.size()}, {"warnings", warnings}}
+    return json{{"status", "ok"},
+                {"version", "0.1.0"},
+                {"maps", maps.size()},
+                {"model", json::parse(pipeline::model_json(parts->lifted_model))},
+                {"warnings", warnings}}
         .dump();
   }
 

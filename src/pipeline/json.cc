@@ -174,6 +174,23 @@ std::string ungrounded_plan_json(const translation& t) {
   return j.dump();
 }
 
+std::string model_json(const nlp::model_summary& s) {
+  json members = json::array();
+  for (const auto& m : s.members)
+    members.push_back({{"kind", nlp::to_string(m.role)},
+                       {"parameters", m.parameters},
+                       {"storage", m.storage},
+                       {"metadata", m.metadata},
+                       {"tables", m.tables}});
+  return json{{"split", s.split},
+              {"parameters", s.parameters},
+              {"translators", s.translators},
+              {"channels", s.channels},
+              {"pattern_classifier", s.pattern_classifier},
+              {"members", members}}
+      .dump();
+}
+
 std::string error_json(const std::string& message, const std::string& kind) {
   return json{{"error", message}, {"kind", kind}}.dump();
 }

@@ -18,6 +18,7 @@
 #include "lang2ltl/ltl/parse.hh"
 #include "lang2ltl/ltl/recognize.hh"
 #include "lang2ltl/ltl/substitute.hh"
+#include "lang2ltl/model/weights.hh"
 #include "lang2ltl/nlp/tokenizer.hh"
 #include "lang2ltl/pipeline/explain.hh"
 
@@ -113,8 +114,9 @@ component_paths default_component_paths(const std::string& home) {
 components load_components(const component_paths& paths) {
   components c;
   c.tagger = nlp::rer::load_tagger(paths.tagger);
-  c.lifted = std::make_shared<const nlp::lifted_translator>(
-      nlp::load_lifted_translator(paths.lifted_model));
+  auto lifted_weights = model::load_weights(paths.lifted_model);
+  c.lifted_model = nlp::describe_model(lifted_weights);
+  c.lifted = std::make_shared<const nlp::lifted_translator>(std::move(lifted_weights));
   if (!paths.lexicon_dir.empty()) {
     c.grounding = nlp::reg::load_resources(paths.lexicon_dir, &c.warnings);
   } else {

@@ -193,6 +193,10 @@ TEST(ServeCli, HealthAndStopsCleanlyOnSigterm) {
   EXPECT_EQ(r.content_type, "application/json");
   EXPECT_EQ(r.j["status"], "ok");
   EXPECT_EQ(r.j["maps"], 1);
+  // the model it serves: the shipped default, trained on every human row
+  EXPECT_EQ(r.j["model"]["split"], "all");
+  EXPECT_GE(r.j["model"]["translators"], 1);
+  EXPECT_EQ(r.j["model"]["pattern_classifier"], true);
   EXPECT_EQ(s.stop(SIGTERM), 0) << s.log();
 }
 

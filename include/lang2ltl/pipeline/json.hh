@@ -3,12 +3,13 @@
 /// \file
 /// The pipeline's JSON answers (pipeline stage), shared by the CLI and the server: the fields
 /// of `translate --json` and `plan --json` (DESIGN §4; fields may be added, these stay).
-/// Entry points: `translation_json`, `plan_json`.
+/// Entry points: `translation_json`, `plan_json`, `model_json`.
 
 #include <string>
 
 #include "lang2ltl/ltl/formula.hh"
 #include "lang2ltl/maps/semantic_map.hh"
+#include "lang2ltl/nlp/model_summary.hh"
 #include "lang2ltl/pipeline/pipeline.hh"
 #include "lang2ltl/planning/plan.hh"
 
@@ -35,6 +36,11 @@ std::string plan_json(const maps::semantic_map& map, ltl::formula f,
 /// `plan --json` when the command could not be grounded (no formula to plan for): the
 /// translation's fields plus {"status": "ungrounded", "reason"}.
 std::string ungrounded_plan_json(const translation& t);
+
+/// `lang2ltl model --json` and /api/health's "model": {"split", "parameters", "translators",
+/// "channels", "pattern_classifier", "members": [{"kind", "parameters", "storage", "metadata":
+/// {key: value}, "tables": {key: lines}}]}. One line.
+std::string model_json(const nlp::model_summary& s);
 
 /// {"error": message, "kind": "input" | "model" | "io" | "limit" | "internal"}.
 std::string error_json(const std::string& message, const std::string& kind = "input");

@@ -20,6 +20,7 @@
 #include "lang2ltl/ltl/formula.hh"
 #include "lang2ltl/maps/semantic_map.hh"
 #include "lang2ltl/nlp/lifted_translator.hh"
+#include "lang2ltl/nlp/model_summary.hh"
 #include "lang2ltl/nlp/reg.hh"
 #include "lang2ltl/nlp/rer.hh"
 
@@ -29,6 +30,7 @@ namespace lang2ltl::pipeline {
 struct components {
   nlp::rer::tagger tagger;
   std::shared_ptr<const nlp::lifted_translator> lifted;
+  nlp::model_summary lifted_model;    ///< what the lifted model file holds
   nlp::reg::resources grounding;
   std::vector<std::string> warnings;  ///< missing optional resources (lower accuracy)
 };
