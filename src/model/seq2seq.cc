@@ -11,6 +11,8 @@
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
 #endif
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -44,6 +46,49 @@ void gru_update(const float* gi, const float* gh, float* h, int H) {
   auto z = (gi_z + gh_z).logistic();
   Eigen::ArrayXf next = (1.0f - z) * (gi_n + (gi_r + gh_r).logistic() * gh_n).tanh() + z * state;
   state = next;
+}
+
+// y(i, j) = W.row(j) . x.row(i) + b(j) for M rows of x (row-major, `cols` wide; y row-major,
+// `rows` wide). Each weight row is read once for all M input rows. The 16 lanes of each
+// accumulator are independent sums and M is a constant, so the compiler keeps them in vector
+// registers.
+template <int M>
+void rows_times_weights_block(const float* w, const float* b, int rows, int cols, const float* x,
+                              float* y) {
+  constexpr int lanes = 16;
+  using lane_array = Eigen::Array<float, lanes, 1>;
+  using lanes_of = Eigen::Map<const lane_array, Eigen::Unaligned>;
+  for (int j = 0; j < rows; ++j) {
+    const float* wr = w + static_cast<std::ptrdiff_t>(j) * cols;
+    std::array<lane_array, M> acc;
+    for (auto& a : acc) a.setZero();
+    int k = 0;
+    for (; k + lanes <= cols; k += lanes) {
+      const lane_array wk = lanes_of(wr + k);
+      for (int i = 0; i < M; ++i) acc[i] += wk * lanes_of(x + i * cols + k);
+    }
+    for (int i = 0; i < M; ++i) {
+      float sum = acc[i].sum();
+      for (int r = k; r < cols; ++r) sum += wr[r] * x[i * cols + r];
+      y[static_cast<std::ptrdiff_t>(i) * rows + j] = sum + (b != nullptr ? b[j] : 0.0f);
+    }
+  }
+}
+
+// The same for any number n of input rows, four at a time: a general matrix product does not
+// pay for so few rows (it packs the whole weight matrix on every call).
+void rows_times_weights(const float* w, const float* b, int rows, int cols, const float* x, int n,
+                        float* y) {
+  for (int i = 0; i < n;) {
+    const float* xi = x + static_cast<std::ptrdiff_t>(i) * cols;
+    float* yi = y + static_cast<std::ptrdiff_t>(i) * rows;
+    switch (std::min(4, n - i)) {
+      case 4: rows_times_weights_block<4>(w, b, rows, cols, xi, yi); i += 4; break;
+      case 3: rows_times_weights_block<3>(w, b, rows, cols, xi, yi); i += 3; break;
+      case 2: rows_times_weights_block<2>(w, b, rows, cols, xi, yi); i += 2; break;
+      default: rows_times_weights_block<1>(w, b, rows, cols, xi, yi); i += 1; break;
+    }
+  }
 }
 
 // The input gates W_ih e(t) + b_ih of a GRU layer fed embedding rows, for every token t.
@@ -164,35 +209,55 @@ encoded_source seq2seq::encode(std::span<const std::int32_t> source, decoder_sta
 
 void seq2seq::step(const encoded_source& src, decoder_state& state, std::int32_t token,
                    std::span<float> logits) const {
+  decoder_state* one = &state;
+  step_batch(src, std::span(&one, 1), std::span(&token, 1), logits);
+}
+
+void seq2seq::step_batch(const encoded_source& src, std::span<decoder_state* const> states,
+                         std::span<const std::int32_t> tokens, std::span<float> logits) const {
   const auto& c = cfg_;
   const int D = c.dec_hidden, H2 = 2 * c.enc_hidden;
-  if (token < 0 || token >= c.vocab_out) throw std::invalid_argument("seq2seq::step: bad token");
-  if (static_cast<int>(logits.size()) != c.vocab_out)
-    throw std::invalid_argument("seq2seq::step: logits size");
-  Eigen::VectorXf x, gh(3 * D), gi;
+  const auto n = static_cast<int>(states.size());
+  if (tokens.size() != states.size()) throw std::invalid_argument("seq2seq::step_batch: sizes");
+  if (logits.size() != states.size() * static_cast<std::size_t>(c.vocab_out))
+    throw std::invalid_argument("seq2seq::step_batch: logits size");
+  for (auto t : tokens)
+    if (t < 0 || t >= c.vocab_out) throw std::invalid_argument("seq2seq::step_batch: bad token");
+  if (n == 0) return;
+  row_matrix x, h(n, D), gh(n, 3 * D), gi;
   for (int l = 0; l < c.dec_layers; ++l) {
     const gru_layer& g = dec_[l];
-    vec h(state.h.data() + l * D, D);
-    const float* input_gates = token_gates_.data() + static_cast<std::ptrdiff_t>(token) * 3 * D;
+    for (int i = 0; i < n; ++i)
+      h.row(i) = Eigen::Map<const Eigen::RowVectorXf>(states[i]->h.data() + l * D, D);
+    rows_times_weights(g.w_hh, g.b_hh, 3 * D, D, h.data(), n, gh.data());
     if (l > 0) {
-      gi.noalias() = cmat(g.w_ih, 3 * D, g.in) * x;
-      gi += cvec(g.b_ih, 3 * D);
-      input_gates = gi.data();
+      gi.resize(n, 3 * D);
+      rows_times_weights(g.w_ih, g.b_ih, 3 * D, g.in, x.data(), n, gi.data());
     }
-    gh.noalias() = cmat(g.w_hh, 3 * D, D) * h;
-    gh += cvec(g.b_hh, 3 * D);
-    gru_update(input_gates, gh.data(), h.data(), D);
+    for (int i = 0; i < n; ++i) {
+      const float* input_gates =
+          l > 0 ? gi.row(i).data()
+                : token_gates_.data() + static_cast<std::ptrdiff_t>(tokens[i]) * 3 * D;
+      gru_update(input_gates, gh.row(i).data(), h.row(i).data(), D);
+      Eigen::Map<Eigen::RowVectorXf>(states[i]->h.data() + l * D, D) = h.row(i);
+    }
     x = h;
   }
-  // attention p = softmax(M W_a h) = softmax(keys h); combine: tanh(B h + C M^T p + b)
+  // attention p = softmax(M W_a h) = softmax(keys h); combine: tanh(B h + C M^T p + b).
+  // Row by row, so that a hypothesis' logits do not depend on the others in the batch.
   cmat keys(src.keys.data(), src.length, D), values(src.values.data(), src.length, D);
-  Eigen::VectorXf p = keys * x;
-  p = (p.array() - p.maxCoeff()).exp();
-  p /= p.sum();
-  Eigen::VectorXf o = strided(comb_w_, D, D, D + H2) * x + cvec(comb_b_, D);
-  o.noalias() += values.transpose() * p;
-  o = o.array().tanh();
-  vec(logits.data(), c.vocab_out).noalias() = cmat(out_w_, c.vocab_out, D) * o + cvec(out_b_, c.vocab_out);
+  row_matrix o(n, D);
+  Eigen::VectorXf p, hi, oi;
+  for (int i = 0; i < n; ++i) {
+    hi = x.row(i).transpose();
+    p = keys * hi;
+    p = (p.array() - p.maxCoeff()).exp();
+    p /= p.sum();
+    oi = strided(comb_w_, D, D, D + H2) * hi + cvec(comb_b_, D);
+    oi.noalias() += values.transpose() * p;
+    o.row(i) = oi.array().tanh().matrix().transpose();
+  }
+  rows_times_weights(out_w_, out_b_, c.vocab_out, D, o.data(), n, logits.data());
 }
 
 }  // namespace lang2ltl::model

@@ -22,7 +22,7 @@ struct hypothesis {
 };
 
 // log-softmax of `logits` over the tokens `g` allows; others get -inf.
-void allowed_log_probs(const program_grammar& g, std::vector<float>& logits) {
+void allowed_log_probs(const program_grammar& g, std::span<float> logits) {
   float mx = -std::numeric_limits<float>::infinity();
   for (std::size_t t = 0; t < logits.size(); ++t) {
     if (!g.allows(static_cast<std::int32_t>(t))) logits[t] = -std::numeric_limits<float>::infinity();
@@ -55,6 +55,39 @@ void next_log_probs(std::span<const ensemble_member> members,
   const float inv = 1.f / static_cast<float>(members.size());
   for (auto& l : logits) l *= inv;  // -inf stays -inf
   allowed_log_probs(h.grammar, logits);
+}
+
+// next_log_probs for every live hypothesis at once, alive[i]'s in row i of `rows` (V wide):
+// each member steps all of them in one batch (seq2seq::step_batch).
+void next_log_probs_batch(std::span<const ensemble_member> members,
+                          const std::vector<model::encoded_source>& srcs,
+                          std::vector<hypothesis>& alive, int V, std::vector<float>& rows,
+                          std::vector<float>& scratch) {
+  const std::size_t n = alive.size(), v = static_cast<std::size_t>(V);
+  rows.assign(n * v, 0.f);
+  scratch.resize(n * v);
+  std::vector<model::decoder_state*> states(n);
+  std::vector<std::int32_t> tokens(n);
+  for (std::size_t i = 0; i < n; ++i) tokens[i] = alive[i].last;
+  const bool one = members.size() == 1;
+  for (std::size_t m = 0; m < members.size(); ++m) {
+    for (std::size_t i = 0; i < n; ++i) states[i] = &alive[i].states[m];
+    auto& out = one ? rows : scratch;
+    members[m].net->step_batch(srcs[m], states, tokens, out);
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::span<float> row(out.data() + i * v, v);
+      allowed_log_probs(alive[i].grammar, row);
+      if (!one)
+        for (std::size_t t = 0; t < v; ++t) rows[i * v + t] += row[t];
+    }
+  }
+  if (one) return;
+  const float inv = 1.f / static_cast<float>(members.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::span<float> row(rows.data() + i * v, v);
+    for (auto& l : row) l *= inv;  // -inf stays -inf
+    allowed_log_probs(alive[i].grammar, row);
+  }
 }
 
 }  // namespace
@@ -130,14 +163,14 @@ std::vector<decoded_program> decode_programs(std::span<const ensemble_member> me
     std::int32_t tok;
     float lp;
   };
+  std::vector<float> rows, row_scratch;
   while (!alive.empty()) {
     std::vector<cand> cands;
+    next_log_probs_batch(members, srcs, alive, V, rows, row_scratch);
     for (std::size_t i = 0; i < alive.size(); ++i) {
-      auto& h = alive[i];
-      next_log_probs(members, srcs, h, logits, scratch);
+      const float* lp = rows.data() + i * static_cast<std::size_t>(V);
       for (int t = 0; t < V; ++t)
-        if (std::isfinite(logits[static_cast<std::size_t>(t)]))
-          cands.push_back({i, t, h.log_prob + logits[static_cast<std::size_t>(t)]});
+        if (std::isfinite(lp[t])) cands.push_back({i, t, alive[i].log_prob + lp[t]});
     }
     std::sort(cands.begin(), cands.end(), [](const cand& a, const cand& b) { return a.lp > b.lp; });
     std::vector<hypothesis> next;

@@ -35,8 +35,8 @@ TEST(ModelCli, JsonAgreesWithTheFileItDescribes) {
     for (std::size_t i = 0; i < members.size(); ++i) {
       const auto& m = j["members"][i];
       EXPECT_EQ(m["parameters"], members[i].num_parameters()) << split << " member " << i;
-      EXPECT_EQ(m["kind"], members[i].meta.at("model") == "pattern_classifier" ? "pattern_classifier"
-                                                                                : "translator");
+      const bool classifier = members[i].meta.at("model") == "pattern_classifier";
+      EXPECT_EQ(m["kind"], classifier ? "pattern_classifier" : "translator");
       if (m["kind"] == "translator") {
         ++translators;
         EXPECT_EQ(m["metadata"]["split"], split.empty() ? "all" : split);
@@ -61,7 +61,8 @@ TEST(ModelCli, TextNamesTheFileAndEachMember) {
 }
 
 TEST(ModelCli, BadFilesAreErrorsNamingTheFile) {
-  const auto not_weights = std::filesystem::temp_directory_path() / "l2l_model_cli_not_weights.l2lw";
+  const auto not_weights =
+      std::filesystem::temp_directory_path() / "l2l_model_cli_not_weights.l2lw";
   std::ofstream(not_weights) << "not a model\n";
   auto r = run("model --model " + not_weights.string(), true);
   EXPECT_EQ(r.status, 2);

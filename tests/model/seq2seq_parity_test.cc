@@ -129,6 +129,52 @@ TEST(Seq2seqParity, StepsGiveTheSameBitsWhereverTheStateLies) {
   if (offsets.size() < 2) GTEST_SKIP() << "the allocator never moved the state";
 }
 
+// The beam steps its live hypotheses together (step_batch); each one's logits and state must be
+// those `step` gives it alone, bit for bit, whatever else is in the batch.
+TEST(Seq2seqParity, StepBatchGivesEachHypothesisTheBitsOfStep) {
+  for (const std::string& file : {std::string(L2L_SOURCE_DIR) + "/models/lifted_default.l2lw",
+                                 dir + "/tiny.l2lw"}) {
+    auto members = ensemble_members(load_weights(file));
+    std::erase_if(members, [](const auto& m) { return m.meta.count("dec_hidden") == 0; });
+    ASSERT_FALSE(members.empty());
+    seq2seq net(std::make_shared<const weights>(std::move(members.back())));
+    const auto V = static_cast<std::size_t>(net.config().vocab_out);
+    const std::vector<std::int32_t> source{3, 7, 11, 5, 2, 9, 4};
+    decoder_state start;
+    const auto src = net.encode(source, start);
+    // six hypotheses with different histories
+    std::vector<decoder_state> states(6, start);
+    std::vector<float> logits(V);
+    for (std::size_t i = 0; i < states.size(); ++i)
+      for (std::size_t t = 0; t <= i; ++t)
+        net.step(src, states[i], static_cast<std::int32_t>((i + 2 * t + 1) % V), logits);
+    for (std::size_t n : {1u, 2u, 3u, 4u, 5u, 6u}) {
+      const auto count = static_cast<std::ptrdiff_t>(n);
+      std::vector<decoder_state> alone(states.begin(), states.begin() + count);
+      std::vector<decoder_state> together = alone;
+      std::vector<decoder_state*> pointers;
+      std::vector<std::int32_t> tokens;
+      for (std::size_t i = 0; i < n; ++i) {
+        pointers.push_back(&together[i]);
+        tokens.push_back(static_cast<std::int32_t>((3 * i + 2) % V));
+      }
+      std::vector<float> batch(n * V);
+      net.step_batch(src, pointers, tokens, batch);
+      for (std::size_t i = 0; i < n; ++i) {
+        net.step(src, alone[i], tokens[i], logits);
+        const auto row = batch.begin() + static_cast<std::ptrdiff_t>(i * V);
+        EXPECT_EQ(std::vector<float>(row, row + static_cast<std::ptrdiff_t>(V)), logits)
+            << file << ": hypothesis " << i << " of " << n;
+        EXPECT_EQ(together[i].h, alone[i].h) << file << ": hypothesis " << i << " of " << n;
+      }
+    }
+    std::vector<float> wrong(V);
+    decoder_state* one = &states[0];
+    const std::vector<std::int32_t> two_tokens{1, 2};
+    EXPECT_THROW(net.step_batch(src, std::span(&one, 1), two_tokens, wrong), std::invalid_argument);
+  }
+}
+
 TEST(Weights, RoundTripAndRejectsDamage) {
   weights w;
   w.meta["k"] = "v";

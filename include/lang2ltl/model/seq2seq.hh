@@ -4,7 +4,8 @@
 /// The lean forward pass of the lifted translator's network (model stage): a bidirectional GRU
 /// encoder and a GRU decoder with Luong ("general") attention, over weights exported by the
 /// libtorch trainer (training/). No libtorch here: Eigen kernels in the .cc only. Entry point:
-/// `seq2seq::encode` then `seq2seq::step` per output token. The tensor table is in
+/// `seq2seq::encode` then `seq2seq::step` per output token (`step_batch` for a beam's live
+/// hypotheses together). The tensor table is in
 /// docs/formats/weights.md and mirrored by training/lifted_model.hh.
 
 #include <cstdint>
@@ -61,6 +62,14 @@ class seq2seq {
   /// Feeds `token` to the decoder: updates `state` and writes vocab_out logits.
   void step(const encoded_source& src, decoder_state& state, std::int32_t token,
             std::span<float> logits) const;
+
+  /// `step` for several hypotheses over the same source at once: feeds `tokens[i]` to
+  /// `*states[i]` and writes its logits to row i of `logits` (states.size() x vocab_out,
+  /// row-major). Each weight row is read once for up to four hypotheses instead of once per
+  /// hypothesis; every hypothesis gets the bits `step` would give it alone, whatever else is
+  /// in the batch. Throws std::invalid_argument on mismatched sizes or a bad token.
+  void step_batch(const encoded_source& src, std::span<decoder_state* const> states,
+                  std::span<const std::int32_t> tokens, std::span<float> logits) const;
 
  private:
   struct gru_layer {
