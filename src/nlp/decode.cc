@@ -94,16 +94,14 @@ void next_log_probs_batch(std::span<const ensemble_member> members,
 
 namespace {
 
-// The search's start: the members checked, the program vocabulary size, the empty hypothesis
-// and every member's encoded source. `who` names the caller in errors.
+// The search's start: the members checked, the program vocabulary size and the empty
+// hypothesis over `encoded`. `who` names the caller in errors.
 struct search_start {
   int vocab_out;
   hypothesis start;
-  std::vector<model::encoded_source> sources;
 };
 
-search_start start_search(std::span<const ensemble_member> members, int n_slots, int n_counts,
-                          const decode_options& o, const std::string& who) {
+void check_members(std::span<const ensemble_member> members, const std::string& who) {
   if (members.empty()) throw std::invalid_argument(who + ": no network");
   const int V = members[0].net->config().vocab_out;
   for (const auto& m : members) {
@@ -111,18 +109,30 @@ search_start start_search(std::span<const ensemble_member> members, int n_slots,
     if (m.net->config().vocab_out != V)
       throw std::invalid_argument(who + ": members differ in program vocabulary");
   }
-  search_start s{V,
-                 {std::vector<model::decoder_state>(members.size()),
-                  program_grammar(n_slots, n_counts, o.max_length, o.cover_slots), {}, 0,
-                  program_bos},
-                 {}};
-  s.sources.reserve(members.size());
-  for (std::size_t m = 0; m < members.size(); ++m)
-    s.sources.push_back(members[m].net->encode(members[m].source, s.start.states[m]));
-  return s;
+}
+
+search_start start_search(std::span<const ensemble_member> members, const encoded_sources& encoded,
+                          int n_slots, int n_counts, const decode_options& o,
+                          const std::string& who) {
+  check_members(members, who);
+  if (encoded.memory.size() != members.size() || encoded.start.size() != members.size())
+    throw std::invalid_argument(who + ": the encoding is not of these members");
+  return {members[0].net->config().vocab_out,
+          {encoded.start, program_grammar(n_slots, n_counts, o.max_length, o.cover_slots), {}, 0,
+           program_bos}};
 }
 
 }  // namespace
+
+encoded_sources encode_sources(std::span<const ensemble_member> members) {
+  check_members(members, "encode_sources");
+  encoded_sources e;
+  e.memory.reserve(members.size());
+  e.start.resize(members.size());
+  for (std::size_t m = 0; m < members.size(); ++m)
+    e.memory.push_back(members[m].net->encode(members[m].source, e.start[m]));
+  return e;
+}
 
 decoded_program decode_program(const model::seq2seq& net, std::span<const std::int32_t> source,
                                int n_slots, int n_counts, const decode_options& o) {
@@ -137,8 +147,16 @@ decoded_program decode_program(std::span<const ensemble_member> members, int n_s
 
 std::vector<decoded_program> decode_programs(std::span<const ensemble_member> members,
                                              int n_slots, int n_counts, const decode_options& o) {
+  check_members(members, "decode_program");
+  return decode_programs(members, encode_sources(members), n_slots, n_counts, o);
+}
+
+std::vector<decoded_program> decode_programs(std::span<const ensemble_member> members,
+                                             const encoded_sources& encoded, int n_slots,
+                                             int n_counts, const decode_options& o) {
   if (o.max_length < 2) throw std::invalid_argument("decode_program: max_length < 2");
-  auto [V, start, srcs] = start_search(members, n_slots, n_counts, o, "decode_program");
+  auto [V, start] = start_search(members, encoded, n_slots, n_counts, o, "decode_program");
+  const auto& srcs = encoded.memory;
   std::vector<float> logits(static_cast<std::size_t>(V)), scratch(static_cast<std::size_t>(V));
 
   if (o.beam <= 1) {
@@ -207,7 +225,15 @@ std::vector<decoded_program> decode_programs(std::span<const ensemble_member> me
 
 float score_program(std::span<const ensemble_member> members, int n_slots, int n_counts,
                     std::span<const std::int32_t> program, const decode_options& o) {
-  auto [V, h, srcs] = start_search(members, n_slots, n_counts, o, "score_program");
+  check_members(members, "score_program");
+  return score_program(members, encode_sources(members), n_slots, n_counts, program, o);
+}
+
+float score_program(std::span<const ensemble_member> members, const encoded_sources& encoded,
+                    int n_slots, int n_counts, std::span<const std::int32_t> program,
+                    const decode_options& o) {
+  auto [V, h] = start_search(members, encoded, n_slots, n_counts, o, "score_program");
+  const auto& srcs = encoded.memory;
   std::vector<float> logits(static_cast<std::size_t>(V)), scratch(static_cast<std::size_t>(V));
   const float none = -std::numeric_limits<float>::infinity();
   for (std::size_t i = 0; i <= program.size(); ++i) {

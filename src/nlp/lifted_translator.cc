@@ -78,9 +78,10 @@ lifted_translation lifted_translator::translate(std::string_view command,
                                                 const decode_options& options) const {
   const auto cmd = tokenize_lifted(command);
   if (cmd.tokens.size() > 1024) report_limit_error("lifted command longer than 1024 tokens");
-  auto whole = translate_whole(cmd, options);
+  encoded_sources encoded;
+  auto whole = translate_whole(cmd, options, &encoded);
   if (options.clause_margin > 0) {
-    if (auto by_clauses = read_by_clauses(command, cmd, whole, options))
+    if (auto by_clauses = read_by_clauses(command, cmd, whole, options, &encoded))
       return std::move(*by_clauses);
   }
   return whole;
@@ -144,15 +145,16 @@ std::optional<lifted_translation> lifted_translator::conjoin(
 
 std::optional<lifted_translation> lifted_translator::read_by_clauses(
     std::string_view command, const tokenized_command& cmd, const lifted_translation& whole,
-    const decode_options& options) const {
+    const decode_options& options, const encoded_sources* encoded) const {
   std::optional<lifted_translation> c;
   bool checked = true;  // whether the reading must be nearly as likely to the sentence model
   if (const auto parts = split_clauses(command, clause_boundaries::strong); parts.size() > 1) {
     // "A , and in addition B": A and B are read each on its own (clause by clause in turn if
     // that is how they read best) and conjoined, whatever the sentence model thinks of it.
     c = conjoin(parts, cmd, [&](std::string_view part, const tokenized_command& clause) {
-      auto t = translate_whole(clause, options);
-      if (auto by_clauses = read_by_clauses(part, clause, t, options))
+      encoded_sources part_encoding;
+      auto t = translate_whole(clause, options, &part_encoding);
+      if (auto by_clauses = read_by_clauses(part, clause, t, options, &part_encoding))
         return std::move(*by_clauses);
       return t;
     });
@@ -163,7 +165,7 @@ std::optional<lifted_translation> lifted_translator::read_by_clauses(
     });
   }
   if (!c || c->ltl == whole.ltl) return std::nullopt;
-  float c_score = score(cmd, c->program, options);
+  float c_score = score(cmd, c->program, options, encoded);
   if (whole.backed_off)  // scored as the sentence's readings were
     c_score += classifier_->log_probability(classifier_->probabilities(cmd.tokens), c->program);
   c->sentence_margin = whole.log_prob - c_score;
@@ -192,13 +194,17 @@ std::vector<ensemble_member> lifted_translator::networks(
 }
 
 float lifted_translator::score(const tokenized_command& cmd, const std::vector<std::string>& program,
-                               const decode_options& options) const {
+                               const decode_options& options,
+                               const encoded_sources* encoded) const {
   const auto ids = source_ids(cmd);
   const auto nets = networks(ids);
   std::vector<std::int32_t> prog;
   for (const auto& t : program) prog.push_back(program_token_id(t));
-  const float log_prob = score_program(nets, static_cast<int>(cmd.letters.size()),
-                                       static_cast<int>(cmd.counts.size()), prog, options);
+  const int n_slots = static_cast<int>(cmd.letters.size());
+  const int n_counts = static_cast<int>(cmd.counts.size());
+  const float log_prob =
+      encoded != nullptr ? score_program(nets, *encoded, n_slots, n_counts, prog, options)
+                         : score_program(nets, n_slots, n_counts, prog, options);
   return log_prob + channel_term(cmd, prog, options);
 }
 
@@ -212,11 +218,14 @@ float lifted_translator::channel_term(const tokenized_command& cmd,
 }
 
 lifted_translation lifted_translator::translate_whole(const tokenized_command& cmd,
-                                                      const decode_options& options) const {
+                                                      const decode_options& options,
+                                                      encoded_sources* encoding) const {
   const auto ids = source_ids(cmd);
   const auto nets = networks(ids);
-  const auto found = decode_programs(nets, static_cast<int>(cmd.letters.size()),
+  auto encoded = encode_sources(nets);
+  const auto found = decode_programs(nets, encoded, static_cast<int>(cmd.letters.size()),
                                      static_cast<int>(cmd.counts.size()), options);
+  if (encoding != nullptr) *encoding = std::move(encoded);
   const auto toks = program_tokens();
   // the finished programs, best first, and their formulas
   std::vector<std::vector<std::string>> programs;

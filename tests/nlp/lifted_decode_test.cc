@@ -119,5 +119,32 @@ TEST(LiftedDecode, ScoringAFinishedProgramGivesItsSearchScore) {
   }
 }
 
+TEST(LiftedDecode, SourcesEncodedOnceGiveTheSameSearchAndScores) {
+  // The translator encodes a command once for its search and for scoring its clause reading:
+  // the results must be those of encoding it for each.
+  model::seq2seq net(tiny());
+  std::mt19937 rng(5);
+  for (int trial = 0; trial < 20; ++trial) {
+    std::vector<std::int32_t> src(1 + rng() % 10);
+    for (auto& t : src) t = static_cast<std::int32_t>(2 + rng() % 18);
+    const int n_slots = 1 + static_cast<int>(rng() % 4);
+    const decode_options o{.beam = 1 + trial % 4, .max_length = 24};
+    const std::vector<ensemble_member> members{{&net, src}, {&net, src}};
+    const auto encoded = encode_sources(members);
+    const auto fresh = decode_programs(members, n_slots, 0, o);
+    const auto reused = decode_programs(members, encoded, n_slots, 0, o);
+    ASSERT_EQ(fresh.size(), reused.size());
+    for (std::size_t i = 0; i < fresh.size(); ++i) {
+      EXPECT_EQ(fresh[i].tokens, reused[i].tokens);
+      EXPECT_EQ(fresh[i].log_prob, reused[i].log_prob);
+      // the same encoding serves any number of scorings
+      EXPECT_EQ(score_program(members, encoded, n_slots, 0, fresh[i].tokens, o),
+                score_program(members, n_slots, 0, fresh[i].tokens, o));
+    }
+  }
+  const std::vector<ensemble_member> one{{&net, std::span<const std::int32_t>()}};
+  EXPECT_THROW(encode_sources(one), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace lang2ltl::nlp

@@ -75,6 +75,14 @@ struct ensemble_member {
 decoded_program decode_program(std::span<const ensemble_member> members, int n_slots,
                                int n_counts, const decode_options& options = {});
 
+/// Every member's encoding of its source (model::seq2seq::encode) and the decoder's start
+/// state: what the searches and scorings of one command share, taken once (`encode_sources`).
+struct encoded_sources {
+  std::vector<model::encoded_source> memory;  ///< per member
+  std::vector<model::decoder_state> start;    ///< per member
+};
+/// Encodes every member's source. \pre as `decode_programs`.
+encoded_sources encode_sources(std::span<const ensemble_member> members);
 /// Every program the search finished, best first: the beam's finished hypotheses (at most
 /// `options.beam`, at least one), or the one greedy program. The first is `decode_program`'s.
 /// Their log-probabilities tell how sure the model is: a runner-up close to the best means
@@ -89,5 +97,13 @@ std::vector<decoded_program> decode_programs(std::span<const ensemble_member> me
 /// \pre `members` is not empty; every source is not empty.
 float score_program(std::span<const ensemble_member> members, int n_slots, int n_counts,
                     std::span<const std::int32_t> program, const decode_options& options = {});
+/// `decode_programs` and `score_program` over sources already encoded (`encode_sources` of the
+/// same members): the same results, without encoding again.
+std::vector<decoded_program> decode_programs(std::span<const ensemble_member> members,
+                                             const encoded_sources& encoded, int n_slots,
+                                             int n_counts, const decode_options& options = {});
+float score_program(std::span<const ensemble_member> members, const encoded_sources& encoded,
+                    int n_slots, int n_counts, std::span<const std::int32_t> program,
+                    const decode_options& options = {});
 
 }  // namespace lang2ltl::nlp

@@ -109,8 +109,9 @@ class lifted_translator {
   std::vector<ensemble_member> networks(const std::vector<std::vector<std::int32_t>>& ids) const;
   /// The ensemble's log-probability of `program` (token strings) for `cmd`, plus the channel
   /// term when `options` turn it on (`channel_weight`): a reading's score.
+  /// `encoded`: the members' encoding of `cmd` when the caller has it (else it is made).
   float score(const tokenized_command& cmd, const std::vector<std::string>& program,
-              const decode_options& options) const;
+              const decode_options& options, const encoded_sources* encoded = nullptr) const;
   /// Whether a channel network reranks the readings under `options` (one, and a weight).
   bool reranks(const decode_options& options) const noexcept {
     return !channels_.empty() && options.channel_weight != 0.0f;
@@ -119,15 +120,20 @@ class lifted_translator {
   /// `reranks(options)`.
   float channel_term(const tokenized_command& cmd, std::span<const std::int32_t> program,
                      const decode_options& options) const;
-  lifted_translation translate_whole(const tokenized_command& cmd,
-                                     const decode_options& options) const;
+  /// `cmd` read as one sentence; `encoding`, when given, receives the members' encoding of it
+  /// (for `score` and `read_by_clauses` to reuse).
+  lifted_translation translate_whole(const tokenized_command& cmd, const decode_options& options,
+                                     encoded_sources* encoding = nullptr) const;
   /// The command read clause by clause, when that reading differs from `whole` and either its
   /// parts are joined by a strong connective ("in addition") or the sentence model puts it
   /// within `options.clause_margin` nats of `whole`.
+  /// `encoded`: the members' encoding of `cmd` (from `translate_whole`), reused to score the
+  /// clause reading.
   std::optional<lifted_translation> read_by_clauses(std::string_view command,
                                                     const tokenized_command& cmd,
                                                     const lifted_translation& whole,
-                                                    const decode_options& options) const;
+                                                    const decode_options& options,
+                                                    const encoded_sources* encoded) const;
   /// The conjunction of `parts` (of the command `cmd`), each read by `read`, in `cmd`'s slot
   /// and count numbering; nullopt when a part's numbering does not carry over.
   std::optional<lifted_translation> conjoin(
