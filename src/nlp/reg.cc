@@ -115,12 +115,24 @@ std::vector<std::uint32_t> trigrams(std::string_view w) {
   return g;
 }
 
+/// Whether two sorted ranges share an element (one merge pass; word_info keeps its sets
+/// sorted for it).
 template <class A, class B>
 bool meet(const A& a, const B& b) {
-  for (auto x : a)
-    for (auto y : b)
-      if (x == y) return true;
+  auto x = a.begin();
+  auto y = b.begin();
+  while (x != a.end() && y != b.end()) {
+    if (*x < *y) ++x;
+    else if (*y < *x) ++y;
+    else return true;
+  }
   return false;
+}
+
+template <class T>
+void sort_unique(std::vector<T>& v) {
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end()), v.end());
 }
 
 enum word_class_kind : std::uint8_t { plain = 0, colour = 1, material = 2 };
@@ -232,6 +244,13 @@ struct grounder::index {
       }
     }
     x.grams = trigrams(w);
+    // the sets `meet` intersects, sorted (forms[1] above was the last use of their order)
+    sort_unique(x.forms);
+    sort_unique(x.lemmas);
+    sort_unique(x.senses);
+    sort_unique(x.hypers);
+    sort_unique(x.primary);
+    sort_unique(x.derived);
     return x;
   }
 
