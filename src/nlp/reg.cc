@@ -129,6 +129,21 @@ bool meet(const A& a, const B& b) {
   return false;
 }
 
+/// The dot product of two vectors of one size, in eight interleaved partial sums (element k
+/// goes to sum k mod 8) added at the end: independent sums the compiler can keep in vector
+/// registers, where one running sum is a chain of dependent additions.
+float dot(const std::vector<float>& a, const std::vector<float>& b) {
+  constexpr std::size_t lanes = 8;
+  float part[lanes] = {};
+  std::size_t k = 0;
+  for (; k + lanes <= a.size(); k += lanes)
+    for (std::size_t q = 0; q < lanes; ++q) part[q] += a[k + q] * b[k + q];
+  float c = 0;
+  for (std::size_t q = 0; q < lanes; ++q) c += part[q];
+  for (; k < a.size(); ++k) c += a[k] * b[k];
+  return c;
+}
+
 template <class T>
 void sort_unique(std::vector<T>& v) {
   std::sort(v.begin(), v.end());
@@ -282,8 +297,7 @@ struct grounder::index {
       else if (meet(a.primary, b.hypers) || meet(b.primary, a.hypers)) best = 0.7;
     }
     if (!a.v.empty() && !b.v.empty()) {
-      float c = 0;
-      for (std::size_t k = 0; k < a.v.size(); ++k) c += a.v[k] * b.v[k];
+      const float c = dot(a.v, b.v);
       if (c >= 0.55f) best = std::max(best, 0.45 + 0.45 * (c - 0.55) / 0.45);
     }
     if (a.text.size() >= 4 && b.text.size() >= 4) {
