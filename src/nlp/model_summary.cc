@@ -62,7 +62,13 @@ model_summary describe_model(const model::weights& w) {
   model_summary s;
   const auto split = w.meta.find("split");
   s.split = split == w.meta.end() ? "" : split->second;
-  for (auto& m : model::ensemble_members(model::weights(w))) {
+  // the file's metadata and its tensors' shapes and storage, without their values (a copy of
+  // those would double a 15 MB file in memory while it loads)
+  model::weights outline;
+  outline.meta = w.meta;
+  for (const auto& [name, t] : w.tensors)
+    outline.tensors.emplace(name, model::tensor{t.shape, {}, t.stored_as});
+  for (auto& m : model::ensemble_members(std::move(outline))) {
     s.members.push_back(describe_member(m));
     const auto& last = s.members.back();
     s.parameters += last.parameters;
