@@ -78,9 +78,10 @@ struct train_options {
   /// command tokens, on the same corpus (same held-out material). The translator reranks its
   /// beam with it. Needs the plain output layer (no factoring, no open macros).
   bool channel = false;
-  /// Export the network together with an arity-free pattern classifier (nlp/pattern_classifier.hh)
-  /// trained on the same corpus, as one file of two members (`lang2ltl train lifted`'s default;
-  /// `l2l-train lifted` leaves it to `l2l-train classifier`). Not with `channel`.
+  /// Export the network together with an arity-free pattern classifier
+  /// (nlp/pattern_classifier.hh) trained on the same corpus, as one file of two members
+  /// (`lang2ltl train lifted`'s default; `l2l-train lifted` with `classifier=1`). Not with
+  /// `channel`.
   bool pattern_classifier = false;
   bool progress = true;          ///< the progress bar on `log`
 };

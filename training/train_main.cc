@@ -300,9 +300,10 @@ int main(int argc, char** argv) {
         std::istringstream ls(l);
         for (std::string x; std::getline(ls, x, '\t');) f.push_back(x);
         if (f.size() != 4)
-          throw std::invalid_argument(std::string(argv[4]) + ":" + std::to_string(line) + ": " +
-                                      std::to_string(f.size()) + " tab-separated fields, expected 4 " +
-                                      "(pattern, n, command tokens, program tokens)");
+          throw std::invalid_argument(std::string(argv[4]) + ":" + std::to_string(line) +
+                                      ": " + std::to_string(f.size()) +
+                                      " tab-separated fields, expected 4 (pattern, n, "
+                                      "command tokens, program tokens)");
         examples.push_back({words(f[2]), words(f[3])});
       }
       nlp::pattern_classifier_options co;
