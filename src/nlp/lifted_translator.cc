@@ -81,7 +81,7 @@ lifted_translation lifted_translator::translate(std::string_view command,
   encoded_sources encoded;
   auto whole = translate_whole(cmd, options, &encoded);
   if (options.clause_margin > 0) {
-    if (auto by_clauses = read_by_clauses(command, cmd, whole, options, &encoded))
+    if (auto by_clauses = read_by_clauses(command, cmd, whole, options, encoded))
       return std::move(*by_clauses);
   }
   return whole;
@@ -145,7 +145,7 @@ std::optional<lifted_translation> lifted_translator::conjoin(
 
 std::optional<lifted_translation> lifted_translator::read_by_clauses(
     std::string_view command, const tokenized_command& cmd, const lifted_translation& whole,
-    const decode_options& options, const encoded_sources* encoded) const {
+    const decode_options& options, const encoded_sources& encoded) const {
   std::optional<lifted_translation> c;
   bool checked = true;  // whether the reading must be nearly as likely to the sentence model
   if (const auto parts = split_clauses(command, clause_boundaries::strong); parts.size() > 1) {
@@ -154,7 +154,7 @@ std::optional<lifted_translation> lifted_translator::read_by_clauses(
     c = conjoin(parts, cmd, [&](std::string_view part, const tokenized_command& clause) {
       encoded_sources part_encoding;
       auto t = translate_whole(clause, options, &part_encoding);
-      if (auto by_clauses = read_by_clauses(part, clause, t, options, &part_encoding))
+      if (auto by_clauses = read_by_clauses(part, clause, t, options, part_encoding))
         return std::move(*by_clauses);
       return t;
     });
@@ -165,7 +165,7 @@ std::optional<lifted_translation> lifted_translator::read_by_clauses(
     });
   }
   if (!c || c->ltl == whole.ltl) return std::nullopt;
-  float c_score = score(cmd, c->program, options, encoded);
+  float c_score = score(cmd, encoded, c->program, options);
   if (whole.backed_off)  // scored as the sentence's readings were
     c_score += classifier_->log_probability(classifier_->probabilities(cmd.tokens), c->program);
   c->sentence_margin = whole.log_prob - c_score;
@@ -193,18 +193,15 @@ std::vector<ensemble_member> lifted_translator::networks(
   return nets;
 }
 
-float lifted_translator::score(const tokenized_command& cmd, const std::vector<std::string>& program,
-                               const decode_options& options,
-                               const encoded_sources* encoded) const {
+float lifted_translator::score(const tokenized_command& cmd, const encoded_sources& encoded,
+                               const std::vector<std::string>& program,
+                               const decode_options& options) const {
   const auto ids = source_ids(cmd);
   const auto nets = networks(ids);
   std::vector<std::int32_t> prog;
   for (const auto& t : program) prog.push_back(program_token_id(t));
-  const int n_slots = static_cast<int>(cmd.letters.size());
-  const int n_counts = static_cast<int>(cmd.counts.size());
-  const float log_prob =
-      encoded != nullptr ? score_program(nets, *encoded, n_slots, n_counts, prog, options)
-                         : score_program(nets, n_slots, n_counts, prog, options);
+  const float log_prob = score_program(nets, encoded, static_cast<int>(cmd.letters.size()),
+                                       static_cast<int>(cmd.counts.size()), prog, options);
   return log_prob + channel_term(cmd, prog, options);
 }
 

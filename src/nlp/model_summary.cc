@@ -6,7 +6,6 @@
 #include "lang2ltl/core/error.hh"
 #include "lang2ltl/nlp/channel.hh"
 #include "lang2ltl/nlp/pattern_classifier.hh"
-#include "lang2ltl/nlp/word_table.hh"
 
 namespace lang2ltl::nlp {
 
@@ -20,6 +19,12 @@ std::string storage_of(const model::weights& w) {
   for (const auto& [name, t] : w.tensors)
     (t.stored_as == model::tensor_storage::float16 ? f16 : f32) = true;
   return f16 && f32 ? "mixed" : f16 ? "float16" : "float32";
+}
+
+// The number of `metadata_lines` of a value, without making them.
+std::size_t line_count(const std::string& value) {
+  const auto breaks = static_cast<std::size_t>(std::count(value.begin(), value.end(), '\n'));
+  return breaks + (!value.empty() && value.back() != '\n' ? 1 : 0);
 }
 
 member_summary describe_member(const model::weights& w) {
@@ -40,7 +45,7 @@ member_summary describe_member(const model::weights& w) {
   m.storage = storage_of(w);
   for (const auto& [key, value] : w.meta) {
     if (value.size() > longest_shown_value || value.find('\n') != std::string::npos)
-      m.tables[key] = metadata_lines(value).size();
+      m.tables[key] = line_count(value);
     else
       m.metadata[key] = value;
   }
@@ -80,10 +85,6 @@ model_summary describe_model(const model::weights& w) {
   }
   if (s.translators == 0)
     throw error(error::kind::model, "weights: no lifted-translator network in the file");
-  if (s.split.empty() && !s.members.empty()) {
-    const auto& first = s.members.front().metadata;
-    if (const auto it = first.find("split"); it != first.end()) s.split = it->second;
-  }
   return s;
 }
 

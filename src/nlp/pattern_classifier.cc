@@ -5,11 +5,11 @@
 #include <cmath>
 #include <cstdlib>
 #include <random>
-#include <sstream>
 #include <stdexcept>
 
 #include "lang2ltl/core/error.hh"
 #include "lang2ltl/nlp/program.hh"
+#include "lang2ltl/nlp/word_table.hh"
 
 namespace lang2ltl::nlp {
 
@@ -35,13 +35,6 @@ std::vector<std::string> ngrams(std::span<const std::string> tokens) {
   std::sort(f.begin(), f.end());
   f.erase(std::unique(f.begin(), f.end()), f.end());
   return f;
-}
-
-std::vector<std::string> lines(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream in(text);
-  for (std::string l; std::getline(in, l);) out.push_back(l);
-  return out;
 }
 
 std::string joined(const std::vector<std::string>& v) {
@@ -134,8 +127,8 @@ bool is_pattern_classifier(const model::weights& w) {
 pattern_classifier::pattern_classifier(const model::weights& w) {
   if (!is_pattern_classifier(w))
     throw error(error::kind::model, "weights: not a pattern classifier");
-  classes_ = lines(w.meta_at("classes"));
-  features_ = lines(w.meta_at("features"));
+  classes_ = metadata_lines(w.meta_at("classes"));
+  features_ = metadata_lines(w.meta_at("features"));
   if (classes_.empty() || features_.empty())
     throw error(error::kind::model, "weights: a pattern classifier without classes or features");
   const std::int64_t shape[] = {static_cast<std::int64_t>(features_.size()),
@@ -143,7 +136,7 @@ pattern_classifier::pattern_classifier(const model::weights& w) {
   weights_ = w.at("weights", shape).data;
   for (std::size_t i = 0; i < features_.size(); ++i)
     feature_ids_.emplace(features_[i], static_cast<std::int32_t>(i));
-  for (const auto& l : lines(w.meta_at("support"))) {
+  for (const auto& l : metadata_lines(w.meta_at("support"))) {
     const auto sp = l.rfind(' ');
     if (sp == std::string::npos)
       throw error(error::kind::model, "weights: a pattern classifier's support line '" + l + "'");

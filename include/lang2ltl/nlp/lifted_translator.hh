@@ -109,9 +109,9 @@ class lifted_translator {
   std::vector<ensemble_member> networks(const std::vector<std::vector<std::int32_t>>& ids) const;
   /// The ensemble's log-probability of `program` (token strings) for `cmd`, plus the channel
   /// term when `options` turn it on (`channel_weight`): a reading's score.
-  /// `encoded`: the members' encoding of `cmd` when the caller has it (else it is made).
-  float score(const tokenized_command& cmd, const std::vector<std::string>& program,
-              const decode_options& options, const encoded_sources* encoded = nullptr) const;
+  /// `encoded`: the members' encoding of `cmd` (from `translate_whole`).
+  float score(const tokenized_command& cmd, const encoded_sources& encoded,
+              const std::vector<std::string>& program, const decode_options& options) const;
   /// Whether a channel network reranks the readings under `options` (one, and a weight).
   bool reranks(const decode_options& options) const noexcept {
     return !channels_.empty() && options.channel_weight != 0.0f;
@@ -133,7 +133,7 @@ class lifted_translator {
                                                     const tokenized_command& cmd,
                                                     const lifted_translation& whole,
                                                     const decode_options& options,
-                                                    const encoded_sources* encoded) const;
+                                                    const encoded_sources& encoded) const;
   /// The conjunction of `parts` (of the command `cmd`), each read by `read`, in `cmd`'s slot
   /// and count numbering; nullopt when a part's numbering does not carry over.
   std::optional<lifted_translation> conjoin(
