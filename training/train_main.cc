@@ -218,6 +218,7 @@ int main(int argc, char** argv) {
         std::string a = argv[i];
         if (a.rfind("beam=", 0) == 0) decoding.beam = std::stoi(a.substr(5));
         else if (a.rfind("channel=", 0) == 0) decoding.channel_weight = std::stof(a.substr(8));
+        else if (a.rfind("pattern=", 0) == 0) decoding.pattern_weight = std::stof(a.substr(8));
         else splits.push_back(a);
       }
       return eval_splits(argv[2], argv[3], splits, decoding);

@@ -156,55 +156,93 @@ seq2seq::seq2seq(std::shared_ptr<const weights> w) : w_(std::move(w)), cfg_(read
 }
 
 encoded_source seq2seq::encode(std::span<const std::int32_t> source, decoder_state& start) const {
+  const std::span<const std::int32_t> one[] = {source};
+  return std::move(encode_batch(one, std::span(&start, 1)).front());
+}
+
+std::vector<encoded_source> seq2seq::encode_batch(
+    std::span<const std::span<const std::int32_t>> sources, std::span<decoder_state> starts) const {
   const auto& c = cfg_;
-  const int T = static_cast<int>(source.size());
-  if (T < 1) throw std::invalid_argument("seq2seq::encode: empty source");
   const int H = c.enc_hidden;
-  for (auto id : source)
-    if (id < 0 || id >= c.vocab_in) throw std::invalid_argument("seq2seq::encode: bad token id");
-  row_matrix x, out(T, 2 * H), gi(T, 3 * H);
-  Eigen::VectorXf last_fwd(H), last_bwd(H);
+  const auto n = sources.size();
+  if (starts.size() != n) throw std::invalid_argument("seq2seq::encode_batch: sizes");
+  int longest = 0;
+  for (const auto& source : sources) {
+    if (source.empty()) throw std::invalid_argument("seq2seq::encode: empty source");
+    for (auto id : source)
+      if (id < 0 || id >= c.vocab_in) throw std::invalid_argument("seq2seq::encode: bad token id");
+    longest = std::max(longest, static_cast<int>(source.size()));
+  }
+  const auto length = [&](std::size_t i) { return static_cast<int>(sources[i].size()); };
+  // per sentence: the layer's input, its output (T x 2H), the input gates (T x 3H) and the
+  // last states of both directions
+  std::vector<row_matrix> x(n), out(n), gi(n);
+  std::vector<Eigen::VectorXf> last_fwd(n, Eigen::VectorXf(H)), last_bwd(n, Eigen::VectorXf(H));
+  for (std::size_t i = 0; i < n; ++i) out[i].resize(length(i), 2 * H), gi[i].resize(length(i), 3 * H);
+  // the states of the sentences still running at a step, contiguous for the product
+  row_matrix h(static_cast<int>(n), H), gh(static_cast<int>(n), 3 * H);
+  std::vector<std::size_t> running;
+  running.reserve(n);
   for (int l = 0; l < c.enc_layers; ++l) {
     for (int dir = 0; dir < 2; ++dir) {
       const gru_layer& g = dir ? enc_bwd_[l] : enc_fwd_[l];
-      // input projections of all time steps: table rows for the first layer, one product above
-      if (l == 0) {
-        for (int t = 0; t < T; ++t)
-          gi.row(t) = Eigen::Map<const Eigen::RowVectorXf>(
-              source_gates_[dir].data() + static_cast<std::ptrdiff_t>(source[t]) * 3 * H, 3 * H);
-      } else {
-        gi.noalias() = x * cmat(g.w_ih, 3 * H, g.in).transpose();
-        gi.rowwise() += Eigen::Map<const Eigen::RowVectorXf>(g.b_ih, 3 * H);
+      for (std::size_t i = 0; i < n; ++i) {
+        // input projections of all time steps: table rows for the first layer, one product above
+        if (l == 0) {
+          for (int t = 0; t < length(i); ++t)
+            gi[i].row(t) = Eigen::Map<const Eigen::RowVectorXf>(
+                source_gates_[dir].data() + static_cast<std::ptrdiff_t>(sources[i][t]) * 3 * H, 3 * H);
+        } else {
+          gi[i].noalias() = x[i] * cmat(g.w_ih, 3 * H, g.in).transpose();
+          gi[i].rowwise() += Eigen::Map<const Eigen::RowVectorXf>(g.b_ih, 3 * H);
+        }
       }
-      Eigen::VectorXf h = Eigen::VectorXf::Zero(H), gh(3 * H);
-      cmat whh(g.w_hh, 3 * H, H);
-      cvec bhh(g.b_hh, 3 * H);
-      for (int s = 0; s < T; ++s) {
-        int t = dir ? T - 1 - s : s;
-        gh.noalias() = whh * h;
-        gh += bhh;
-        gru_update(gi.row(t).data(), gh.data(), h.data(), H);
-        out.block(t, dir * H, 1, H) = h.transpose();
+      h.setZero();
+      for (int s = 0; s < longest; ++s) {
+        // the sentences longer than s, in batch order; row k of h is running[k]'s state
+        std::size_t k = 0;
+        for (std::size_t i = 0; i < n; ++i)
+          if (s < length(i)) {
+            if (running.size() <= k) running.push_back(i);
+            else if (running[k] != i) {  // sentence running[k] has ended: close up the rows
+              running[k] = i;
+              h.row(static_cast<int>(k)) = dir ? last_bwd[i].transpose() : last_fwd[i].transpose();
+            }
+            ++k;
+          }
+        running.resize(k);
+        rows_times_weights(g.w_hh, g.b_hh, 3 * H, H, h.data(), static_cast<int>(k), gh.data());
+        for (std::size_t r = 0; r < k; ++r) {
+          const std::size_t i = running[r];
+          const int t = dir ? length(i) - 1 - s : s;
+          float* state = h.row(static_cast<int>(r)).data();
+          gru_update(gi[i].row(t).data(), gh.row(static_cast<int>(r)).data(), state, H);
+          out[i].block(t, dir * H, 1, H) = h.row(static_cast<int>(r));
+          (dir ? last_bwd[i] : last_fwd[i]) = h.row(static_cast<int>(r)).transpose();
+        }
       }
-      (dir ? last_bwd : last_fwd) = h;
+      running.clear();
     }
-    x = out;
+    for (std::size_t i = 0; i < n; ++i) x[i] = out[i];
   }
   const int D = c.dec_hidden;
-  encoded_source src;
-  src.length = T;
-  // (into aligned matrices first, like gru_update, so the bits do not depend on addresses)
-  row_matrix keys = out * cmat(attn_w_, 2 * H, D);
-  row_matrix values = out * strided(comb_w_ + D, D, 2 * H, D + 2 * H).transpose();
-  src.keys.assign(keys.data(), keys.data() + keys.size());
-  src.values.assign(values.data(), values.data() + values.size());
-  // decoder start: tanh(bridge [h_fwd(T-1); h_bwd(0)]) for every decoder layer
-  Eigen::VectorXf cat(2 * H);
-  cat << last_fwd, last_bwd;
-  Eigen::VectorXf h0 = (cmat(bridge_w_, D, 2 * H) * cat + cvec(bridge_b_, D)).array().tanh();
-  start.h.resize(static_cast<std::size_t>(c.dec_layers) * D);
-  for (int l = 0; l < c.dec_layers; ++l) vec(start.h.data() + l * D, D) = h0;
-  return src;
+  std::vector<encoded_source> encoded(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    encoded_source& src = encoded[i];
+    src.length = length(i);
+    // (into aligned matrices first, like gru_update, so the bits do not depend on addresses)
+    row_matrix keys = out[i] * cmat(attn_w_, 2 * H, D);
+    row_matrix values = out[i] * strided(comb_w_ + D, D, 2 * H, D + 2 * H).transpose();
+    src.keys.assign(keys.data(), keys.data() + keys.size());
+    src.values.assign(values.data(), values.data() + values.size());
+    // decoder start: tanh(bridge [h_fwd(T-1); h_bwd(0)]) for every decoder layer
+    Eigen::VectorXf cat(2 * H);
+    cat << last_fwd[i], last_bwd[i];
+    Eigen::VectorXf h0 = (cmat(bridge_w_, D, 2 * H) * cat + cvec(bridge_b_, D)).array().tanh();
+    starts[i].h.resize(static_cast<std::size_t>(c.dec_layers) * D);
+    for (int l = 0; l < c.dec_layers; ++l) vec(starts[i].h.data() + l * D, D) = h0;
+  }
+  return encoded;
 }
 
 void seq2seq::step(const encoded_source& src, decoder_state& state, std::int32_t token,

@@ -134,6 +134,33 @@ encoded_sources encode_sources(std::span<const ensemble_member> members) {
   return e;
 }
 
+std::vector<encoded_sources> encode_sources(
+    std::span<const std::vector<ensemble_member>> commands) {
+  std::vector<encoded_sources> e(commands.size());
+  if (commands.empty()) return e;
+  const auto& first = commands.front();
+  for (const auto& c : commands) {
+    check_members(c, "encode_sources");
+    if (c.size() != first.size())
+      throw std::invalid_argument("encode_sources: the commands' members differ");
+    for (std::size_t m = 0; m < c.size(); ++m)
+      if (c[m].net != first[m].net)
+        throw std::invalid_argument("encode_sources: the commands' members differ");
+  }
+  std::vector<std::span<const std::int32_t>> sources(commands.size());
+  std::vector<model::decoder_state> starts(commands.size());
+  for (auto& x : e) x.memory.reserve(first.size()), x.start.reserve(first.size());
+  for (std::size_t m = 0; m < first.size(); ++m) {
+    for (std::size_t c = 0; c < commands.size(); ++c) sources[c] = commands[c][m].source;
+    auto memory = first[m].net->encode_batch(sources, starts);
+    for (std::size_t c = 0; c < commands.size(); ++c) {
+      e[c].memory.push_back(std::move(memory[c]));
+      e[c].start.push_back(std::move(starts[c]));
+    }
+  }
+  return e;
+}
+
 decoded_program decode_program(const model::seq2seq& net, std::span<const std::int32_t> source,
                                int n_slots, int n_counts, const decode_options& o) {
   const ensemble_member one{&net, source};

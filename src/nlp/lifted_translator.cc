@@ -74,17 +74,33 @@ void lifted_translator::add_networks(std::vector<std::shared_ptr<const model::we
                   "builds of different program tokens)");
 }
 
+tokenized_command lifted_translator::tokenize(std::string_view command) {
+  auto cmd = tokenize_lifted(command);
+  if (cmd.tokens.size() > 1024) report_limit_error("lifted command longer than 1024 tokens");
+  return cmd;
+}
+
 lifted_translation lifted_translator::translate(std::string_view command,
                                                 const decode_options& options) const {
-  const auto cmd = tokenize_lifted(command);
-  if (cmd.tokens.size() > 1024) report_limit_error("lifted command longer than 1024 tokens");
-  encoded_sources encoded;
-  auto whole = translate_whole(cmd, options, &encoded);
+  const auto cmd = tokenize(command);
+  return translate_encoded(command, cmd, encode(cmd), options);
+}
+
+lifted_translation lifted_translator::translate_encoded(std::string_view command,
+                                                        const tokenized_command& cmd,
+                                                        const encoded_sources& encoded,
+                                                        const decode_options& options) const {
+  auto whole = translate_whole(cmd, options, encoded);
   if (options.clause_margin > 0) {
     if (auto by_clauses = read_by_clauses(command, cmd, whole, options, encoded))
       return std::move(*by_clauses);
   }
   return whole;
+}
+
+encoded_sources lifted_translator::encode(const tokenized_command& cmd) const {
+  const auto ids = source_ids(cmd);
+  return encode_sources(networks(ids));
 }
 
 namespace {
@@ -152,8 +168,8 @@ std::optional<lifted_translation> lifted_translator::read_by_clauses(
     // "A , and in addition B": A and B are read each on its own (clause by clause in turn if
     // that is how they read best) and conjoined, whatever the sentence model thinks of it.
     c = conjoin(parts, cmd, [&](std::string_view part, const tokenized_command& clause) {
-      encoded_sources part_encoding;
-      auto t = translate_whole(clause, options, &part_encoding);
+      const auto part_encoding = encode(clause);
+      auto t = translate_whole(clause, options, part_encoding);
       if (auto by_clauses = read_by_clauses(part, clause, t, options, part_encoding))
         return std::move(*by_clauses);
       return t;
@@ -161,13 +177,14 @@ std::optional<lifted_translation> lifted_translator::read_by_clauses(
     checked = false;
   } else if (const auto clauses = split_clauses(command); clauses.size() > 1) {
     c = conjoin(clauses, cmd, [&](std::string_view, const tokenized_command& clause) {
-      return translate_whole(clause, options);
+      return translate_whole(clause, options, encode(clause));
     });
   }
   if (!c || c->ltl == whole.ltl) return std::nullopt;
   float c_score = score(cmd, encoded, c->program, options);
-  if (whole.backed_off)  // scored as the sentence's readings were
-    c_score += classifier_->log_probability(classifier_->probabilities(cmd.tokens), c->program);
+  if (const float w = whole.backed_off ? 1.0f : classifier_ ? options.pattern_weight : 0.0f; w != 0)
+    // scored as the sentence's readings were
+    c_score += w * classifier_->log_probability(classifier_->probabilities(cmd.tokens), c->program);
   c->sentence_margin = whole.log_prob - c_score;
   if (checked && !(c->sentence_margin <= options.clause_margin)) return std::nullopt;
   c->sentence_ltl = whole.ltl;
@@ -216,13 +233,11 @@ float lifted_translator::channel_term(const tokenized_command& cmd,
 
 lifted_translation lifted_translator::translate_whole(const tokenized_command& cmd,
                                                       const decode_options& options,
-                                                      encoded_sources* encoding) const {
+                                                      const encoded_sources& encoded) const {
   const auto ids = source_ids(cmd);
   const auto nets = networks(ids);
-  auto encoded = encode_sources(nets);
   const auto found = decode_programs(nets, encoded, static_cast<int>(cmd.letters.size()),
                                      static_cast<int>(cmd.counts.size()), options);
-  if (encoding != nullptr) *encoding = std::move(encoded);
   const auto toks = program_tokens();
   // the finished programs, best first, and their formulas
   std::vector<std::vector<std::string>> programs;
@@ -237,10 +252,11 @@ lifted_translation lifted_translator::translate_whole(const tokenized_command& c
   bool rescored = reranks(options);
   const bool backed_off =
       classifier_ && options.pattern_backoff && classifier_->backs_off(programs);
-  if (backed_off) {
+  const float pattern_weight = backed_off ? 1.0f : classifier_ ? options.pattern_weight : 0.0f;
+  if (pattern_weight != 0) {
     const auto probs = classifier_->probabilities(cmd.tokens);
     for (std::size_t i = 0; i < readings.size(); ++i)
-      readings[i].log_prob += classifier_->log_probability(probs, programs[i]);
+      readings[i].log_prob += pattern_weight * classifier_->log_probability(probs, programs[i]);
     rescored = true;
   }
   if (rescored) {  // best first by the new scores
@@ -277,10 +293,26 @@ std::vector<lifted_translation> lifted_translator::translate_batch(
   std::atomic<std::size_t> next{0};
   std::exception_ptr failure;
   std::mutex failure_mutex;
+  // Each thread takes a group of commands at a time and encodes their sentences together
+  // (encode_sources of several commands: each recurrent weight row read once for the group),
+  // with the bits each command gets alone.
+  constexpr std::size_t group = 4;
   auto work = [&] {
     try {
-      for (std::size_t i; (i = next.fetch_add(1)) < commands.size();)
-        out[i] = translate(commands[i], options);
+      for (std::size_t first; (first = next.fetch_add(group)) < commands.size();) {
+        const std::size_t n = std::min(group, commands.size() - first);
+        std::vector<tokenized_command> cmds;
+        std::vector<std::vector<std::vector<std::int32_t>>> ids;
+        std::vector<std::vector<ensemble_member>> nets;
+        for (std::size_t i = 0; i < n; ++i) {
+          cmds.push_back(tokenize(commands[first + i]));
+          ids.push_back(source_ids(cmds.back()));
+        }
+        for (const auto& x : ids) nets.push_back(networks(x));
+        const auto encoded = encode_sources(std::span<const std::vector<ensemble_member>>(nets));
+        for (std::size_t i = 0; i < n; ++i)
+          out[first + i] = translate_encoded(commands[first + i], cmds[i], encoded[i], options);
+      }
     } catch (...) {
       std::lock_guard lock(failure_mutex);
       if (!failure) failure = std::current_exception();

@@ -175,6 +175,47 @@ TEST(Seq2seqParity, StepBatchGivesEachHypothesisTheBitsOfStep) {
   }
 }
 
+// Batched commands' sentences are encoded together (encode_batch); each one's memory and
+// decoder start must be those `encode` gives it alone, bit for bit, whatever its length and
+// whatever else is in the batch.
+TEST(Seq2seqParity, EncodeBatchGivesEachSentenceTheBitsOfEncode) {
+  for (const std::string& file : {std::string(L2L_SOURCE_DIR) + "/models/lifted_default.l2lw",
+                                 dir + "/tiny.l2lw"}) {
+    auto members = ensemble_members(load_weights(file));
+    std::erase_if(members, [](const auto& m) { return m.meta.count("dec_hidden") == 0; });
+    ASSERT_FALSE(members.empty());
+    seq2seq net(std::make_shared<const weights>(std::move(members.back())));
+    const int V = net.config().vocab_in;
+    // lengths that end in every order: shortest in the middle, longest first and last
+    std::vector<std::vector<std::int32_t>> sentences;
+    for (int length : {9, 3, 1, 12, 5, 7, 12, 2, 4}) {
+      std::vector<std::int32_t> s;
+      for (int t = 0; t < length; ++t) s.push_back((7 * t + length * 3 + 1) % V);
+      sentences.push_back(std::move(s));
+    }
+    for (std::size_t n : {1u, 2u, 4u, 5u, 9u}) {
+      std::vector<std::span<const std::int32_t>> sources(sentences.begin(),
+                                                         sentences.begin() + static_cast<std::ptrdiff_t>(n));
+      std::vector<decoder_state> starts(n);
+      const auto together = net.encode_batch(sources, starts);
+      ASSERT_EQ(together.size(), n);
+      for (std::size_t i = 0; i < n; ++i) {
+        decoder_state start;
+        const auto alone = net.encode(sources[i], start);
+        EXPECT_EQ(together[i].length, alone.length) << file << ": sentence " << i << " of " << n;
+        EXPECT_EQ(together[i].keys, alone.keys) << file << ": sentence " << i << " of " << n;
+        EXPECT_EQ(together[i].values, alone.values) << file << ": sentence " << i << " of " << n;
+        EXPECT_EQ(starts[i].h, start.h) << file << ": sentence " << i << " of " << n;
+      }
+    }
+    const std::vector<std::int32_t> empty;
+    const std::span<const std::int32_t> bad[] = {sentences[0], empty};
+    std::vector<decoder_state> two(2);
+    EXPECT_THROW(net.encode_batch(bad, two), std::invalid_argument);
+    EXPECT_THROW(net.encode_batch(std::span(bad, 1), two), std::invalid_argument);
+  }
+}
+
 TEST(Weights, RoundTripAndRejectsDamage) {
   weights w;
   w.meta["k"] = "v";

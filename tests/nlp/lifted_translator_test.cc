@@ -135,14 +135,28 @@ TEST(LiftedTranslator, ASentenceReadWholeStaysWhole) {
   }
 }
 
+// The batch encodes its commands' sentences in groups; every reading, alternative and score
+// must be the one the command gets alone, whatever the group.
 TEST(LiftedTranslator, BatchMatchesOneByOne) {
   std::vector<std::string> cmds{"visit a", "never visit b", "go to a then b", "", "keep visiting d",
-                                "zzz qqq unknown words only"};
-  auto batch = shipped().translate_batch(cmds, 2);
-  ASSERT_EQ(batch.size(), cmds.size());
-  for (std::size_t i = 0; i < cmds.size(); ++i) {
-    EXPECT_EQ(batch[i].ltl, shipped().translate_lifted(cmds[i])) << cmds[i];
-    EXPECT_TRUE(ltl::parse_lbt(batch[i].ltl).ok()) << batch[i].ltl;
+                                "zzz qqq unknown words only",
+                                "go to a , then b , and always avoid c",
+                                "visit a at least twice , but never go to b before c",
+                                "a", "do not go to h until d is visited , and then go to a"};
+  for (unsigned threads : {1u, 2u}) {
+    auto batch = shipped().translate_batch(cmds, threads);
+    ASSERT_EQ(batch.size(), cmds.size());
+    for (std::size_t i = 0; i < cmds.size(); ++i) {
+      const auto alone = shipped().translate(cmds[i]);
+      EXPECT_EQ(batch[i].ltl, alone.ltl) << cmds[i];
+      EXPECT_EQ(batch[i].log_prob, alone.log_prob) << cmds[i];
+      ASSERT_EQ(batch[i].alternatives.size(), alone.alternatives.size()) << cmds[i];
+      for (std::size_t k = 0; k < alone.alternatives.size(); ++k) {
+        EXPECT_EQ(batch[i].alternatives[k].ltl, alone.alternatives[k].ltl) << cmds[i];
+        EXPECT_EQ(batch[i].alternatives[k].log_prob, alone.alternatives[k].log_prob) << cmds[i];
+      }
+      EXPECT_TRUE(ltl::parse_lbt(batch[i].ltl).ok()) << batch[i].ltl;
+    }
   }
 }
 

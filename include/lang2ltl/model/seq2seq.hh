@@ -59,6 +59,14 @@ class seq2seq {
   /// the decoder's initial state.
   encoded_source encode(std::span<const std::int32_t> source, decoder_state& start) const;
 
+  /// `encode` for several source sentences at once (of any lengths): their recurrences step
+  /// together, so each recurrent weight row is read once for up to four sentences. Sets
+  /// `starts[i]` for `sources[i]`; every sentence gets the bits `encode` would give it alone,
+  /// whatever else is in the batch. Throws std::invalid_argument on an empty source, a bad
+  /// token id or sizes that differ.
+  std::vector<encoded_source> encode_batch(std::span<const std::span<const std::int32_t>> sources,
+                                           std::span<decoder_state> starts) const;
+
   /// Feeds `token` to the decoder: updates `state` and writes vocab_out logits.
   void step(const encoded_source& src, decoder_state& state, std::int32_t token,
             std::span<float> logits) const;

@@ -47,6 +47,10 @@ struct decode_options {
   /// pattern to the numbers of places they saw it with; the classifier reads every place list
   /// alike. docs/training.md, "The arity-free pattern classifier".
   bool pattern_backoff = true;
+  /// The lifted translator's too, with a pattern classifier in the model file: where it does
+  /// not back off (`pattern_backoff`), each reading's score gains this times the classifier's
+  /// log-probability of its pattern (0: the classifier is asked only to back off).
+  float pattern_weight = 0.0f;
 };
 
 /// A decoded program (token ids without <s> / </s>) and its log-probability under the model
@@ -83,6 +87,12 @@ struct encoded_sources {
 };
 /// Encodes every member's source. \pre as `decode_programs`.
 encoded_sources encode_sources(std::span<const ensemble_member> members);
+/// `encode_sources` for several commands read by the same networks (`commands[c][m]` is
+/// member m's source for command c, the same network m for every command): each network
+/// encodes all the commands' sources together (model::seq2seq::encode_batch), and each command
+/// gets the bits it gets alone. Throws std::invalid_argument when the commands' members differ.
+std::vector<encoded_sources> encode_sources(
+    std::span<const std::vector<ensemble_member>> commands);
 /// Every program the search finished, best first: the beam's finished hypotheses (at most
 /// `options.beam`, at least one), or the one greedy program. The first is `decode_program`'s.
 /// Their log-probabilities tell how sure the model is: a runner-up close to the best means

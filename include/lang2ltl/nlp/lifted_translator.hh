@@ -109,7 +109,7 @@ class lifted_translator {
   std::vector<ensemble_member> networks(const std::vector<std::vector<std::int32_t>>& ids) const;
   /// The ensemble's log-probability of `program` (token strings) for `cmd`, plus the channel
   /// term when `options` turn it on (`channel_weight`): a reading's score.
-  /// `encoded`: the members' encoding of `cmd` (from `translate_whole`).
+  /// `encoded`: the members' encoding of `cmd` (`encode`).
   float score(const tokenized_command& cmd, const encoded_sources& encoded,
               const std::vector<std::string>& program, const decode_options& options) const;
   /// Whether a channel network reranks the readings under `options` (one, and a weight).
@@ -120,14 +120,21 @@ class lifted_translator {
   /// `reranks(options)`.
   float channel_term(const tokenized_command& cmd, std::span<const std::int32_t> program,
                      const decode_options& options) const;
-  /// `cmd` read as one sentence; `encoding`, when given, receives the members' encoding of it
-  /// (for `score` and `read_by_clauses` to reuse).
+  /// `command`'s tokens; throws error{kind::limit} past 1024 tokens.
+  static tokenized_command tokenize(std::string_view command);
+  /// The members' encoding of `cmd` (its searches and scorings share it).
+  encoded_sources encode(const tokenized_command& cmd) const;
+  /// `translate` of a command already tokenized (`cmd`) and encoded (`encoded`).
+  lifted_translation translate_encoded(std::string_view command, const tokenized_command& cmd,
+                                       const encoded_sources& encoded,
+                                       const decode_options& options) const;
+  /// `cmd` read as one sentence, from the members' encoding of it.
   lifted_translation translate_whole(const tokenized_command& cmd, const decode_options& options,
-                                     encoded_sources* encoding = nullptr) const;
+                                     const encoded_sources& encoded) const;
   /// The command read clause by clause, when that reading differs from `whole` and either its
   /// parts are joined by a strong connective ("in addition") or the sentence model puts it
   /// within `options.clause_margin` nats of `whole`.
-  /// `encoded`: the members' encoding of `cmd` (from `translate_whole`), reused to score the
+  /// `encoded`: the members' encoding of `cmd` (`encode`), reused to score the
   /// clause reading.
   std::optional<lifted_translation> read_by_clauses(std::string_view command,
                                                     const tokenized_command& cmd,
