@@ -103,6 +103,15 @@ encoded_sources lifted_translator::encode(const tokenized_command& cmd) const {
   return encode_sources(networks(ids));
 }
 
+std::vector<encoded_sources> lifted_translator::encode_group(
+    std::span<const tokenized_command> cmds) const {
+  std::vector<std::vector<std::vector<std::int32_t>>> ids;
+  for (const auto& c : cmds) ids.push_back(source_ids(c));
+  std::vector<std::vector<ensemble_member>> nets;
+  for (const auto& x : ids) nets.push_back(networks(x));
+  return encode_sources(std::span<const std::vector<ensemble_member>>(nets));
+}
+
 namespace {
 
 // A clause's program in the sentence's slot and count numbering: slot @k of the clause is the
@@ -134,21 +143,20 @@ bool renumber(const std::vector<std::string>& program, const tokenized_command& 
 }  // namespace
 
 std::optional<lifted_translation> lifted_translator::conjoin(
-    std::span<const std::string_view> parts, const tokenized_command& cmd,
-    const std::function<lifted_translation(std::string_view, const tokenized_command&)>& read)
-    const {
+    std::span<const std::string_view> parts, std::span<const tokenized_command> clauses,
+    const tokenized_command& cmd, const std::function<lifted_translation(std::size_t)>& read) const {
   lifted_translation c;
   // a left-nested conjunction: & & p1 p2 p3
   c.program.assign(parts.size() - 1, "&");
   std::size_t counts = 0;  // the count tokens of the parts before
-  for (const auto part : parts) {
-    const auto clause = tokenize_lifted(part);
-    const auto t = read(part, clause);
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const auto& clause = clauses[i];
+    const auto t = read(i);
     if (!renumber(t.program, clause, cmd, counts, c.program)) return std::nullopt;
     counts += clause.counts.size();
     c.log_prob += t.log_prob;
     if (t.clauses.empty())
-      c.clauses.emplace_back(part);
+      c.clauses.emplace_back(parts[i]);
     else
       c.clauses.insert(c.clauses.end(), t.clauses.begin(), t.clauses.end());
   }
@@ -164,20 +172,27 @@ std::optional<lifted_translation> lifted_translator::read_by_clauses(
     const decode_options& options, const encoded_sources& encoded) const {
   std::optional<lifted_translation> c;
   bool checked = true;  // whether the reading must be nearly as likely to the sentence model
+  // the parts' tokens and their encodings, taken together (encode_group)
+  std::vector<tokenized_command> clauses;
+  const auto tokenize_parts = [&](std::span<const std::string_view> parts) {
+    for (const auto part : parts) clauses.push_back(tokenize_lifted(part));
+    return encode_group(clauses);
+  };
   if (const auto parts = split_clauses(command, clause_boundaries::strong); parts.size() > 1) {
     // "A , and in addition B": A and B are read each on its own (clause by clause in turn if
     // that is how they read best) and conjoined, whatever the sentence model thinks of it.
-    c = conjoin(parts, cmd, [&](std::string_view part, const tokenized_command& clause) {
-      const auto part_encoding = encode(clause);
-      auto t = translate_whole(clause, options, part_encoding);
-      if (auto by_clauses = read_by_clauses(part, clause, t, options, part_encoding))
+    const auto encodings = tokenize_parts(parts);
+    c = conjoin(parts, clauses, cmd, [&](std::size_t i) {
+      auto t = translate_whole(clauses[i], options, encodings[i]);
+      if (auto by_clauses = read_by_clauses(parts[i], clauses[i], t, options, encodings[i]))
         return std::move(*by_clauses);
       return t;
     });
     checked = false;
-  } else if (const auto clauses = split_clauses(command); clauses.size() > 1) {
-    c = conjoin(clauses, cmd, [&](std::string_view, const tokenized_command& clause) {
-      return translate_whole(clause, options, encode(clause));
+  } else if (const auto weak = split_clauses(command); weak.size() > 1) {
+    const auto encodings = tokenize_parts(weak);
+    c = conjoin(weak, clauses, cmd, [&](std::size_t i) {
+      return translate_whole(clauses[i], options, encodings[i]);
     });
   }
   if (!c || c->ltl == whole.ltl) return std::nullopt;
@@ -285,6 +300,18 @@ lifted_translation lifted_translator::translate_whole(const tokenized_command& c
   return r;
 }
 
+std::vector<lifted_translation> lifted_translator::translate_group(
+    std::span<const std::string> commands, const decode_options& options) const {
+  std::vector<tokenized_command> cmds;
+  for (const auto& c : commands) cmds.push_back(tokenize(c));
+  const auto encoded = encode_group(cmds);
+  std::vector<lifted_translation> out;
+  out.reserve(commands.size());
+  for (std::size_t i = 0; i < commands.size(); ++i)
+    out.push_back(translate_encoded(commands[i], cmds[i], encoded[i], options));
+  return out;
+}
+
 std::vector<lifted_translation> lifted_translator::translate_batch(
     std::span<const std::string> commands, unsigned threads, const decode_options& options) const {
   std::vector<lifted_translation> out(commands.size());
@@ -293,25 +320,13 @@ std::vector<lifted_translation> lifted_translator::translate_batch(
   std::atomic<std::size_t> next{0};
   std::exception_ptr failure;
   std::mutex failure_mutex;
-  // Each thread takes a group of commands at a time and encodes their sentences together
-  // (encode_sources of several commands: each recurrent weight row read once for the group),
-  // with the bits each command gets alone.
-  constexpr std::size_t group = 4;
+  constexpr std::size_t group = 4;  // commands whose sentences are encoded together
   auto work = [&] {
     try {
       for (std::size_t first; (first = next.fetch_add(group)) < commands.size();) {
-        const std::size_t n = std::min(group, commands.size() - first);
-        std::vector<tokenized_command> cmds;
-        std::vector<std::vector<std::vector<std::int32_t>>> ids;
-        std::vector<std::vector<ensemble_member>> nets;
-        for (std::size_t i = 0; i < n; ++i) {
-          cmds.push_back(tokenize(commands[first + i]));
-          ids.push_back(source_ids(cmds.back()));
-        }
-        for (const auto& x : ids) nets.push_back(networks(x));
-        const auto encoded = encode_sources(std::span<const std::vector<ensemble_member>>(nets));
-        for (std::size_t i = 0; i < n; ++i)
-          out[first + i] = translate_encoded(commands[first + i], cmds[i], encoded[i], options);
+        auto readings = translate_group(
+            commands.subspan(first, std::min(group, commands.size() - first)), options);
+        std::move(readings.begin(), readings.end(), out.begin() + static_cast<std::ptrdiff_t>(first));
       }
     } catch (...) {
       std::lock_guard lock(failure_mutex);

@@ -135,6 +135,13 @@ pipeline::pipeline(std::shared_ptr<const components> parts, pipeline_options opt
 }
 
 translation pipeline::translate(std::string_view command, const prepared_map* map) const {
+  translation t = lift(command, map);
+  t.lifted = parts_->lifted->translate(t.lifted_command, options_.decode);
+  ground_formula(t, map);
+  return t;
+}
+
+translation pipeline::lift(std::string_view command, const prepared_map* map) const {
   if (command.size() > max_command_bytes) {
     report_input_error("command: " + std::to_string(command.size()) + " bytes, more than the " +
                        std::to_string(max_command_bytes) + " accepted");
@@ -246,10 +253,11 @@ translation pipeline::translate(std::string_view command, const prepared_map* ma
   if (dropped_letter) {
     t.warnings.push_back("single letters outside the places were left out of the lifted command");
   }
+  return t;
+}
 
-  // 4. The lifted formula.
-  t.lifted = parts_->lifted->translate(t.lifted_command, options_.decode);
-
+void pipeline::ground_formula(translation& t, const prepared_map* map) const {
+  // (4. The lifted formula is `t.lifted`.)
   // 5. Grounding the formula, when every place is grounded.
   const bool all_grounded = !t.places.empty() &&
                             std::all_of(t.places.begin(), t.places.end(), [](const place& p) {
@@ -259,12 +267,12 @@ translation pipeline::translate(std::string_view command, const prepared_map* ma
     if (!t.places.empty()) {
       t.warnings.push_back("no grounded formula: some place is ambiguous or unknown");
     }
-    return t;
+    return;
   }
   auto lifted_formula = ltl::parse_lbt(t.lifted.ltl);
   if (!lifted_formula.ok()) {  // cannot happen with constrained decoding; say so if it does
     t.warnings.push_back("the lifted formula does not parse: " + lifted_formula.message());
-    return t;
+    return;
   }
   std::unordered_map<std::string, ltl::formula> by_letter;
   for (const auto& p : t.places) {
@@ -274,7 +282,7 @@ translation pipeline::translate(std::string_view command, const prepared_map* ma
   for (auto ap : lifted_formula.value.atomic_propositions()) {
     if (!by_letter.count(ap.ap_name())) {
       t.warnings.push_back("the lifted formula names \"" + ap.ap_name() + "\", which is no place");
-      return t;
+      return;
     }
   }
   t.formula = ltl::substitute(lifted_formula.value, by_letter);
@@ -338,7 +346,38 @@ translation pipeline::translate(std::string_view command, const prepared_map* ma
                          likelihood + "); confirm before acting");
     break;
   }
-  return t;
+}
+
+void pipeline::translate_group(std::span<const request> requests, std::size_t first,
+                               std::size_t n, std::vector<translation>& out,
+                               std::vector<char>& bad) const {
+  // A request fails alone when its input is bad; any other error ends the batch.
+  auto attempt = [&](std::size_t i, auto&& step) {
+    try {
+      step();
+      return true;
+    } catch (const error& e) {
+      if (e.which() != error::kind::input) throw;
+      out[i] = translation{};
+      out[i].command = requests[i].command;
+      out[i].warnings.push_back(e.what());
+      bad[i] = 1;
+      return false;
+    }
+  };
+  std::vector<std::size_t> lifted;  // the requests whose places were found and lettered
+  std::vector<std::string> lifted_commands;
+  for (std::size_t i = first; i < first + n; ++i)
+    if (attempt(i, [&] { out[i] = lift(requests[i].command, requests[i].map); })) {
+      lifted.push_back(i);
+      lifted_commands.push_back(out[i].lifted_command);
+    }
+  auto readings = parts_->lifted->translate_group(lifted_commands, options_.decode);
+  for (std::size_t k = 0; k < lifted.size(); ++k) {
+    const std::size_t i = lifted[k];
+    out[i].lifted = std::move(readings[k]);
+    attempt(i, [&] { ground_formula(out[i], requests[i].map); });
+  }
 }
 
 std::vector<translation> pipeline::translate_batch(std::span<const request> requests,
@@ -353,26 +392,15 @@ std::vector<translation> pipeline::translate_batch(std::span<const request> requ
   std::atomic<std::size_t> next{0};
   std::exception_ptr failure;
   std::mutex failure_mutex;
+  constexpr std::size_t group = 4;  // commands lifted and then translated together
   auto work = [&] {
-    for (std::size_t i; (i = next.fetch_add(1)) < commands.size();) {
-      try {
-        out[i] = translate(commands[i].command, commands[i].map);
-      } catch (const error& e) {
-        if (e.which() != error::kind::input) {
-          std::lock_guard lock(failure_mutex);
-          if (!failure) failure = std::current_exception();
-          next = commands.size();
-          return;
-        }
-        out[i].command = commands[i].command;
-        out[i].warnings.push_back(e.what());
-        bad[i] = 1;
-      } catch (...) {
-        std::lock_guard lock(failure_mutex);
-        if (!failure) failure = std::current_exception();
-        next = commands.size();
-        return;
-      }
+    try {
+      for (std::size_t first; (first = next.fetch_add(group)) < commands.size();)
+        translate_group(commands, first, std::min(group, commands.size() - first), out, bad);
+    } catch (...) {
+      std::lock_guard lock(failure_mutex);
+      if (!failure) failure = std::current_exception();
+      next = commands.size();
     }
   };
   std::vector<std::thread> pool;

@@ -153,21 +153,38 @@ TEST(Pipeline, BadCommandsAreInputErrors) {
   EXPECT_EQ(kind_of(std::string(5000, 'x')), error::kind::input);
 }
 
+// A batch translates its requests in groups of four (their lifted commands encoded together):
+// each answer must be byte for byte the one the command gets alone, and a bad request fails
+// alone, wherever it falls in a group.
 TEST(Pipeline, BatchesKeepTheOrderAndFlagBadLines) {
   pl::pipeline p(shipped());
   std::vector<pl::pipeline::request> reqs{{"go to the couch", &house()},
                                          {"", &house()},
                                          {"go to the bookshelf then the table", &house()},
-                                         {"go to the bank", nullptr}};
-  std::vector<bool> failed;
-  auto out = p.translate_batch(reqs, 2, &failed);
-  ASSERT_EQ(out.size(), 4u);
-  EXPECT_EQ(failed, (std::vector<bool>{false, true, false, false}));
-  for (std::size_t i : {0u, 2u, 3u}) {
-    auto one = p.translate(reqs[i].command, reqs[i].map);
-    EXPECT_EQ(pl::translation_json(out[i]), pl::translation_json(one)) << i;
+                                         {"go to the bank", nullptr},
+                                         {"always avoid the table and visit the couch twice", &house()},
+                                         {"go to the caf\xc3", &house()},
+                                         {"   ", nullptr},
+                                         {"go to the bookshelf, then the couch, and in addition "
+                                          "never go to the table", &house()},
+                                         {"visit the couch", &house()},
+                                         {"go to the post office after the bank", nullptr}};
+  const std::vector<bool> bad{false, true, false, false, false, true, true, false, false, false};
+  for (unsigned threads : {1u, 2u}) {
+    std::vector<bool> failed;
+    auto out = p.translate_batch(reqs, threads, &failed);
+    ASSERT_EQ(out.size(), reqs.size());
+    EXPECT_EQ(failed, bad);
+    for (std::size_t i = 0; i < reqs.size(); ++i) {
+      if (bad[i]) {
+        EXPECT_EQ(out[i].command, reqs[i].command);
+        EXPECT_EQ(out[i].warnings.size(), 1u) << i;
+        continue;
+      }
+      auto one = p.translate(reqs[i].command, reqs[i].map);
+      EXPECT_EQ(pl::translation_json(out[i]), pl::translation_json(one)) << i;
+    }
   }
-  EXPECT_FALSE(out[1].warnings.empty());
 }
 
 TEST(Pipeline, AnotherReadingCloseToTheBestIsReportedWithItsReadBack) {

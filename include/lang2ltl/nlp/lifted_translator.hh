@@ -79,6 +79,12 @@ class lifted_translator {
   std::vector<lifted_translation> translate_batch(std::span<const std::string> commands,
                                                   unsigned threads = 0,
                                                   const decode_options& options = {}) const;
+  /// `translate` of a few commands on the calling thread, their sentences encoded together
+  /// (each recurrent weight row read once for up to four of them): every command gets the
+  /// reading, scores and alternatives it gets alone. `translate_batch` hands each thread
+  /// groups of four.
+  std::vector<lifted_translation> translate_group(std::span<const std::string> commands,
+                                                  const decode_options& options = {}) const;
 
   /// The (first member's) weights and source vocabulary.
   const model::weights& weights() const noexcept { return *members_.front().w; }
@@ -124,6 +130,9 @@ class lifted_translator {
   static tokenized_command tokenize(std::string_view command);
   /// The members' encoding of `cmd` (its searches and scorings share it).
   encoded_sources encode(const tokenized_command& cmd) const;
+  /// `encode` of several commands at once (nlp::encode_sources of several commands: the same
+  /// bits as one by one, each recurrent weight row read once for up to four of them).
+  std::vector<encoded_sources> encode_group(std::span<const tokenized_command> cmds) const;
   /// `translate` of a command already tokenized (`cmd`) and encoded (`encoded`).
   lifted_translation translate_encoded(std::string_view command, const tokenized_command& cmd,
                                        const encoded_sources& encoded,
@@ -141,12 +150,12 @@ class lifted_translator {
                                                     const lifted_translation& whole,
                                                     const decode_options& options,
                                                     const encoded_sources& encoded) const;
-  /// The conjunction of `parts` (of the command `cmd`), each read by `read`, in `cmd`'s slot
-  /// and count numbering; nullopt when a part's numbering does not carry over.
+  /// The conjunction of `parts` (of the command `cmd`; `clauses[i]` is part i's tokens), part i
+  /// read by `read(i)`, in `cmd`'s slot and count numbering; nullopt when a part's numbering
+  /// does not carry over.
   std::optional<lifted_translation> conjoin(
-      std::span<const std::string_view> parts, const tokenized_command& cmd,
-      const std::function<lifted_translation(std::string_view, const tokenized_command&)>& read)
-      const;
+      std::span<const std::string_view> parts, std::span<const tokenized_command> clauses,
+      const tokenized_command& cmd, const std::function<lifted_translation(std::size_t)>& read) const;
   std::vector<member> members_;
   std::vector<channel_model> channels_;
   std::optional<pattern_classifier> classifier_;

@@ -151,6 +151,18 @@ class pipeline {
   const components& parts() const noexcept { return *parts_; }
 
  private:
+  /// Steps 1-3 of `translate`: the checked command, its places grounded and lettered, and the
+  /// lifted command (`translation::lifted_command`). Throws as `translate`.
+  translation lift(std::string_view command, const prepared_map* map) const;
+  /// The steps after the lifted translation (`t.lifted`, set): the grounded formula, its
+  /// patterns and read-back, and the check for a close other reading.
+  void ground_formula(translation& t, const prepared_map* map) const;
+  /// `translate` of the requests [first, first + n) into `out`, their lifted commands
+  /// translated as one group (nlp::lifted_translator::translate_group); a bad request gets
+  /// `bad[i]` and its reason as its one warning.
+  void translate_group(std::span<const request> requests, std::size_t first, std::size_t n,
+                       std::vector<translation>& out, std::vector<char>& bad) const;
+
   std::shared_ptr<const components> parts_;
   pipeline_options options_;
 };
