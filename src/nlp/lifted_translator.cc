@@ -82,25 +82,31 @@ tokenized_command lifted_translator::tokenize(std::string_view command) {
 
 lifted_translation lifted_translator::translate(std::string_view command,
                                                 const decode_options& options) const {
-  const auto cmd = tokenize(command);
-  return translate_encoded(command, cmd, encode(cmd), options);
+  const std::string one[] = {std::string(command)};
+  return std::move(translate_group(one, options).front());
 }
 
-lifted_translation lifted_translator::translate_encoded(std::string_view command,
-                                                        const tokenized_command& cmd,
-                                                        const encoded_sources& encoded,
-                                                        const decode_options& options) const {
+lifted_translator::clause_split lifted_translator::split_command(std::string_view command) {
+  clause_split split;
+  split.parts = split_clauses(command, clause_boundaries::strong);
+  split.strong = split.parts.size() > 1;
+  if (!split.strong) split.parts = split_clauses(command);
+  if (split.parts.size() < 2) split.parts.clear();
+  for (const auto part : split.parts) split.clauses.push_back(tokenize_lifted(part));
+  return split;
+}
+
+lifted_translation lifted_translator::translate_encoded(
+    std::string_view command, const tokenized_command& cmd, const encoded_sources& encoded,
+    const clause_split& split, std::span<const encoded_sources> clause_encodings,
+    const decode_options& options) const {
   auto whole = translate_whole(cmd, options, encoded);
   if (options.clause_margin > 0) {
-    if (auto by_clauses = read_by_clauses(command, cmd, whole, options, encoded))
+    if (auto by_clauses =
+            read_by_clauses(command, cmd, whole, options, encoded, split, clause_encodings))
       return std::move(*by_clauses);
   }
   return whole;
-}
-
-encoded_sources lifted_translator::encode(const tokenized_command& cmd) const {
-  const auto ids = source_ids(cmd);
-  return encode_sources(networks(ids));
 }
 
 std::vector<encoded_sources> lifted_translator::encode_group(
@@ -169,32 +175,30 @@ std::optional<lifted_translation> lifted_translator::conjoin(
 
 std::optional<lifted_translation> lifted_translator::read_by_clauses(
     std::string_view command, const tokenized_command& cmd, const lifted_translation& whole,
-    const decode_options& options, const encoded_sources& encoded) const {
+    const decode_options& options, const encoded_sources& encoded, const clause_split& split,
+    std::span<const encoded_sources> clause_encodings) const {
+  if (split.parts.empty()) return std::nullopt;
   std::optional<lifted_translation> c;
-  bool checked = true;  // whether the reading must be nearly as likely to the sentence model
-  // the parts' tokens and their encodings, taken together (encode_group)
-  std::vector<tokenized_command> clauses;
-  const auto tokenize_parts = [&](std::span<const std::string_view> parts) {
-    for (const auto part : parts) clauses.push_back(tokenize_lifted(part));
-    return encode_group(clauses);
-  };
-  if (const auto parts = split_clauses(command, clause_boundaries::strong); parts.size() > 1) {
+  const auto& parts = split.parts;
+  const auto& clauses = split.clauses;
+  if (split.strong) {
     // "A , and in addition B": A and B are read each on its own (clause by clause in turn if
     // that is how they read best) and conjoined, whatever the sentence model thinks of it.
-    const auto encodings = tokenize_parts(parts);
     c = conjoin(parts, clauses, cmd, [&](std::size_t i) {
-      auto t = translate_whole(clauses[i], options, encodings[i]);
-      if (auto by_clauses = read_by_clauses(parts[i], clauses[i], t, options, encodings[i]))
+      auto t = translate_whole(clauses[i], options, clause_encodings[i]);
+      const auto inner = split_command(parts[i]);
+      if (auto by_clauses = read_by_clauses(parts[i], clauses[i], t, options, clause_encodings[i],
+                                            inner, encode_group(inner.clauses)))
         return std::move(*by_clauses);
       return t;
     });
-    checked = false;
-  } else if (const auto weak = split_clauses(command); weak.size() > 1) {
-    const auto encodings = tokenize_parts(weak);
-    c = conjoin(weak, clauses, cmd, [&](std::size_t i) {
-      return translate_whole(clauses[i], options, encodings[i]);
+  } else {
+    c = conjoin(parts, clauses, cmd, [&](std::size_t i) {
+      return translate_whole(clauses[i], options, clause_encodings[i]);
     });
   }
+  // whether the reading must be nearly as likely to the sentence model
+  const bool checked = !split.strong;
   if (!c || c->ltl == whole.ltl) return std::nullopt;
   float c_score = score(cmd, encoded, c->program, options);
   if (const float w = whole.backed_off ? 1.0f : classifier_ ? options.pattern_weight : 0.0f; w != 0)
@@ -302,13 +306,26 @@ lifted_translation lifted_translator::translate_whole(const tokenized_command& c
 
 std::vector<lifted_translation> lifted_translator::translate_group(
     std::span<const std::string> commands, const decode_options& options) const {
-  std::vector<tokenized_command> cmds;
-  for (const auto& c : commands) cmds.push_back(tokenize(c));
-  const auto encoded = encode_group(cmds);
+  // every command's sentence and clauses, encoded together
+  std::vector<tokenized_command> sentences;
+  std::vector<clause_split> splits;
+  std::vector<tokenized_command> all;
+  for (const auto& c : commands) {
+    sentences.push_back(tokenize(c));
+    splits.push_back(options.clause_margin > 0 ? split_command(c) : clause_split{});
+    all.push_back(sentences.back());
+    all.insert(all.end(), splits.back().clauses.begin(), splits.back().clauses.end());
+  }
+  const auto encoded = encode_group(all);
   std::vector<lifted_translation> out;
   out.reserve(commands.size());
-  for (std::size_t i = 0; i < commands.size(); ++i)
-    out.push_back(translate_encoded(commands[i], cmds[i], encoded[i], options));
+  std::size_t at = 0;  // command i's sentence in `encoded`, its clauses after it
+  for (std::size_t i = 0; i < commands.size(); ++i) {
+    const std::size_t n = splits[i].clauses.size();
+    out.push_back(translate_encoded(commands[i], sentences[i], encoded[at], splits[i],
+                                    std::span(encoded).subspan(at + 1, n), options));
+    at += 1 + n;
+  }
   return out;
 }
 

@@ -128,28 +128,40 @@ class lifted_translator {
                      const decode_options& options) const;
   /// `command`'s tokens; throws error{kind::limit} past 1024 tokens.
   static tokenized_command tokenize(std::string_view command);
-  /// The members' encoding of `cmd` (its searches and scorings share it).
-  encoded_sources encode(const tokenized_command& cmd) const;
-  /// `encode` of several commands at once (nlp::encode_sources of several commands: the same
-  /// bits as one by one, each recurrent weight row read once for up to four of them).
+  /// The members' encodings of commands (what each one's searches and scorings share), taken
+  /// together (nlp::encode_sources of several commands: each recurrent weight row read once
+  /// for up to four of them, every command with the bits it gets alone).
   std::vector<encoded_sources> encode_group(std::span<const tokenized_command> cmds) const;
-  /// `translate` of a command already tokenized (`cmd`) and encoded (`encoded`).
+  /// How a command splits into clauses (nlp/clauses.hh), known from its words before any
+  /// reading: its parts at strong connectives when there are several ("A , and in addition
+  /// B", `strong`), else its clauses; none when it is one clause. `clauses[i]`: part i's tokens.
+  struct clause_split {
+    bool strong = false;
+    std::vector<std::string_view> parts;  ///< views into the command
+    std::vector<tokenized_command> clauses;
+  };
+  static clause_split split_command(std::string_view command);
+  /// `translate` of a command already tokenized (`cmd`), split (`split`) and encoded
+  /// (`encoded`; `clause_encodings[i]` is `split.clauses[i]`'s).
   lifted_translation translate_encoded(std::string_view command, const tokenized_command& cmd,
-                                       const encoded_sources& encoded,
+                                       const encoded_sources& encoded, const clause_split& split,
+                                       std::span<const encoded_sources> clause_encodings,
                                        const decode_options& options) const;
   /// `cmd` read as one sentence, from the members' encoding of it.
   lifted_translation translate_whole(const tokenized_command& cmd, const decode_options& options,
                                      const encoded_sources& encoded) const;
-  /// The command read clause by clause, when that reading differs from `whole` and either its
-  /// parts are joined by a strong connective ("in addition") or the sentence model puts it
-  /// within `options.clause_margin` nats of `whole`.
-  /// `encoded`: the members' encoding of `cmd` (`encode`), reused to score the
-  /// clause reading.
+  /// The command read clause by clause (`split`, its clauses encoded as `clause_encodings`),
+  /// when that reading differs from `whole` and either its parts are joined by a strong
+  /// connective ("in addition") or the sentence model puts it within `options.clause_margin`
+  /// nats of `whole`. `encoded`: the members' encoding of `cmd`, reused to score the clause
+  /// reading.
   std::optional<lifted_translation> read_by_clauses(std::string_view command,
                                                     const tokenized_command& cmd,
                                                     const lifted_translation& whole,
                                                     const decode_options& options,
-                                                    const encoded_sources& encoded) const;
+                                                    const encoded_sources& encoded,
+                                                    const clause_split& split,
+                                                    std::span<const encoded_sources> clause_encodings) const;
   /// The conjunction of `parts` (of the command `cmd`; `clauses[i]` is part i's tokens), part i
   /// read by `read(i)`, in `cmd`'s slot and count numbering; nullopt when a part's numbering
   /// does not carry over.
