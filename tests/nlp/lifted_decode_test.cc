@@ -146,5 +146,41 @@ TEST(LiftedDecode, SourcesEncodedOnceGiveTheSameSearchAndScores) {
   EXPECT_THROW(encode_sources(one), std::invalid_argument);
 }
 
+TEST(LiftedDecode, CommandsEncodedTogetherGetTheirOwnEncodings) {
+  // A batch's commands are encoded together; each must search as if encoded alone, and the
+  // commands must be read by the same networks.
+  model::seq2seq net(tiny()), other(tiny());
+  std::mt19937 rng(9);
+  std::vector<std::vector<std::int32_t>> sources;
+  for (int c = 0; c < 6; ++c) {
+    std::vector<std::int32_t> src(1 + rng() % 10);
+    for (auto& t : src) t = static_cast<std::int32_t>(2 + rng() % 18);
+    sources.push_back(std::move(src));
+  }
+  std::vector<std::vector<ensemble_member>> commands;
+  for (const auto& s : sources) commands.push_back({{&net, s}, {&net, s}});
+  const auto together = encode_sources(std::span<const std::vector<ensemble_member>>(commands));
+  ASSERT_EQ(together.size(), commands.size());
+  const decode_options o{.beam = 3, .max_length = 24};
+  for (std::size_t c = 0; c < commands.size(); ++c) {
+    const auto alone = decode_programs(commands[c], 2, 0, o);
+    const auto grouped = decode_programs(commands[c], together[c], 2, 0, o);
+    ASSERT_EQ(alone.size(), grouped.size()) << c;
+    for (std::size_t i = 0; i < alone.size(); ++i) {
+      EXPECT_EQ(alone[i].tokens, grouped[i].tokens) << c;
+      EXPECT_EQ(alone[i].log_prob, grouped[i].log_prob) << c;
+    }
+  }
+  auto mixed = commands;
+  mixed[1][0].net = &other;  // another network in member 0's place
+  EXPECT_THROW(encode_sources(std::span<const std::vector<ensemble_member>>(mixed)),
+               std::invalid_argument);
+  mixed = commands;
+  mixed[2].pop_back();  // fewer members
+  EXPECT_THROW(encode_sources(std::span<const std::vector<ensemble_member>>(mixed)),
+               std::invalid_argument);
+  EXPECT_TRUE(encode_sources(std::span<const std::vector<ensemble_member>>()).empty());
+}
+
 }  // namespace
 }  // namespace lang2ltl::nlp
