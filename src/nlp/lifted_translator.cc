@@ -179,9 +179,8 @@ std::optional<lifted_translation> lifted_translator::read_by_clauses(
     std::span<const encoded_sources> clause_encodings) const {
   if (split.parts.empty()) return std::nullopt;
   std::optional<lifted_translation> c;
-  const auto& parts = split.parts;
-  const auto& clauses = split.clauses;
-  if (split.strong) {
+  const auto& [strong, parts, clauses] = split;
+  if (strong) {
     // "A , and in addition B": A and B are read each on its own (clause by clause in turn if
     // that is how they read best) and conjoined, whatever the sentence model thinks of it.
     c = conjoin(parts, clauses, cmd, [&](std::size_t i) {
@@ -197,15 +196,14 @@ std::optional<lifted_translation> lifted_translator::read_by_clauses(
       return translate_whole(clauses[i], options, clause_encodings[i]);
     });
   }
-  // whether the reading must be nearly as likely to the sentence model
-  const bool checked = !split.strong;
   if (!c || c->ltl == whole.ltl) return std::nullopt;
   float c_score = score(cmd, encoded, c->program, options);
-  if (const float w = whole.backed_off ? 1.0f : classifier_ ? options.pattern_weight : 0.0f; w != 0)
+  if (const float w = pattern_weight(whole.backed_off, options); w != 0)
     // scored as the sentence's readings were
     c_score += w * classifier_->log_probability(classifier_->probabilities(cmd.tokens), c->program);
   c->sentence_margin = whole.log_prob - c_score;
-  if (checked && !(c->sentence_margin <= options.clause_margin)) return std::nullopt;
+  // unless a strong connective joins them, the sentence model must find it nearly as likely
+  if (!strong && !(c->sentence_margin <= options.clause_margin)) return std::nullopt;
   c->sentence_ltl = whole.ltl;
   return c;
 }
@@ -271,11 +269,10 @@ lifted_translation lifted_translator::translate_whole(const tokenized_command& c
   bool rescored = reranks(options);
   const bool backed_off =
       classifier_ && options.pattern_backoff && classifier_->backs_off(programs);
-  const float pattern_weight = backed_off ? 1.0f : classifier_ ? options.pattern_weight : 0.0f;
-  if (pattern_weight != 0) {
+  if (const float w = pattern_weight(backed_off, options); w != 0) {
     const auto probs = classifier_->probabilities(cmd.tokens);
     for (std::size_t i = 0; i < readings.size(); ++i)
-      readings[i].log_prob += pattern_weight * classifier_->log_probability(probs, programs[i]);
+      readings[i].log_prob += w * classifier_->log_probability(probs, programs[i]);
     rescored = true;
   }
   if (rescored) {  // best first by the new scores
@@ -307,13 +304,11 @@ lifted_translation lifted_translator::translate_whole(const tokenized_command& c
 std::vector<lifted_translation> lifted_translator::translate_group(
     std::span<const std::string> commands, const decode_options& options) const {
   // every command's sentence and clauses, encoded together
-  std::vector<tokenized_command> sentences;
   std::vector<clause_split> splits;
-  std::vector<tokenized_command> all;
+  std::vector<tokenized_command> all;  // command i's sentence, then its clauses
   for (const auto& c : commands) {
-    sentences.push_back(tokenize(c));
+    all.push_back(tokenize(c));
     splits.push_back(options.clause_margin > 0 ? split_command(c) : clause_split{});
-    all.push_back(sentences.back());
     all.insert(all.end(), splits.back().clauses.begin(), splits.back().clauses.end());
   }
   const auto encoded = encode_group(all);
@@ -322,7 +317,7 @@ std::vector<lifted_translation> lifted_translator::translate_group(
   std::size_t at = 0;  // command i's sentence in `encoded`, its clauses after it
   for (std::size_t i = 0; i < commands.size(); ++i) {
     const std::size_t n = splits[i].clauses.size();
-    out.push_back(translate_encoded(commands[i], sentences[i], encoded[at], splits[i],
+    out.push_back(translate_encoded(commands[i], all[at], encoded[at], splits[i],
                                     std::span(encoded).subspan(at + 1, n), options));
     at += 1 + n;
   }
@@ -337,12 +332,11 @@ std::vector<lifted_translation> lifted_translator::translate_batch(
   std::atomic<std::size_t> next{0};
   std::exception_ptr failure;
   std::mutex failure_mutex;
-  constexpr std::size_t group = 4;  // commands whose sentences are encoded together
   auto work = [&] {
     try {
-      for (std::size_t first; (first = next.fetch_add(group)) < commands.size();) {
+      for (std::size_t first; (first = next.fetch_add(group_size)) < commands.size();) {
         auto readings = translate_group(
-            commands.subspan(first, std::min(group, commands.size() - first)), options);
+            commands.subspan(first, std::min(group_size, commands.size() - first)), options);
         std::move(readings.begin(), readings.end(), out.begin() + static_cast<std::ptrdiff_t>(first));
       }
     } catch (...) {

@@ -392,7 +392,8 @@ std::vector<translation> pipeline::translate_batch(std::span<const request> requ
   std::atomic<std::size_t> next{0};
   std::exception_ptr failure;
   std::mutex failure_mutex;
-  constexpr std::size_t group = 4;  // commands lifted and then translated together
+  // requests lifted, then translated as one group of the lifted translator's
+  constexpr std::size_t group = nlp::lifted_translator::group_size;
   auto work = [&] {
     try {
       for (std::size_t first; (first = next.fetch_add(group)) < commands.size();)

@@ -9,6 +9,9 @@
 #include <memory>
 #include <set>
 #include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "lang2ltl/core/error.hh"
 #include "lang2ltl/model/seq2seq.hh"
@@ -129,15 +132,24 @@ TEST(Seq2seqParity, StepsGiveTheSameBitsWhereverTheStateLies) {
   if (offsets.size() < 2) GTEST_SKIP() << "the allocator never moved the state";
 }
 
+// The files the batch tests run on: the shipped default model and the two-layer tiny fixture.
+std::vector<std::string> batch_files() {
+  return {std::string(L2L_SOURCE_DIR) + "/models/lifted_default.l2lw", dir + "/tiny.l2lw"};
+}
+
+// The last decoding network of a model file (an ensemble's last member).
+std::shared_ptr<const weights> last_network(const std::string& file) {
+  auto members = ensemble_members(load_weights(file));
+  std::erase_if(members, [](const auto& m) { return m.meta.count("dec_hidden") == 0; });
+  if (members.empty()) throw std::runtime_error(file + ": no decoding network");
+  return std::make_shared<const weights>(std::move(members.back()));
+}
+
 // The beam steps its live hypotheses together (step_batch); each one's logits and state must be
 // those `step` gives it alone, bit for bit, whatever else is in the batch.
 TEST(Seq2seqParity, StepBatchGivesEachHypothesisTheBitsOfStep) {
-  for (const std::string& file : {std::string(L2L_SOURCE_DIR) + "/models/lifted_default.l2lw",
-                                 dir + "/tiny.l2lw"}) {
-    auto members = ensemble_members(load_weights(file));
-    std::erase_if(members, [](const auto& m) { return m.meta.count("dec_hidden") == 0; });
-    ASSERT_FALSE(members.empty());
-    seq2seq net(std::make_shared<const weights>(std::move(members.back())));
+  for (const std::string& file : batch_files()) {
+    seq2seq net(last_network(file));
     const auto V = static_cast<std::size_t>(net.config().vocab_out);
     const std::vector<std::int32_t> source{3, 7, 11, 5, 2, 9, 4};
     decoder_state start;
@@ -179,12 +191,8 @@ TEST(Seq2seqParity, StepBatchGivesEachHypothesisTheBitsOfStep) {
 // decoder start must be those `encode` gives it alone, bit for bit, whatever its length and
 // whatever else is in the batch.
 TEST(Seq2seqParity, EncodeBatchGivesEachSentenceTheBitsOfEncode) {
-  for (const std::string& file : {std::string(L2L_SOURCE_DIR) + "/models/lifted_default.l2lw",
-                                 dir + "/tiny.l2lw"}) {
-    auto members = ensemble_members(load_weights(file));
-    std::erase_if(members, [](const auto& m) { return m.meta.count("dec_hidden") == 0; });
-    ASSERT_FALSE(members.empty());
-    seq2seq net(std::make_shared<const weights>(std::move(members.back())));
+  for (const std::string& file : batch_files()) {
+    seq2seq net(last_network(file));
     const int V = net.config().vocab_in;
     // lengths that end in every order: shortest in the middle, longest first and last
     std::vector<std::vector<std::int32_t>> sentences;

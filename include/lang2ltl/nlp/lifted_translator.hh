@@ -82,9 +82,11 @@ class lifted_translator {
   /// `translate` of a few commands on the calling thread, their sentences encoded together
   /// (each recurrent weight row read once for up to four of them): every command gets the
   /// reading, scores and alternatives it gets alone. `translate_batch` hands each thread
-  /// groups of four.
+  /// groups of `group_size`.
   std::vector<lifted_translation> translate_group(std::span<const std::string> commands,
                                                   const decode_options& options = {}) const;
+  /// How many commands a batch's thread translates as one group (the encoder's block).
+  static constexpr std::size_t group_size = 4;
 
   /// The (first member's) weights and source vocabulary.
   const model::weights& weights() const noexcept { return *members_.front().w; }
@@ -121,6 +123,11 @@ class lifted_translator {
   /// Whether a channel network reranks the readings under `options` (one, and a weight).
   bool reranks(const decode_options& options) const noexcept {
     return !channels_.empty() && options.channel_weight != 0.0f;
+  }
+  /// The weight of the pattern classifier's log-probability in a reading's score: 1 where it
+  /// backs off, else `options.pattern_weight` (0 without a classifier).
+  float pattern_weight(bool backed_off, const decode_options& options) const noexcept {
+    return !classifier_ ? 0.0f : backed_off ? 1.0f : options.pattern_weight;
   }
   /// `options.channel_weight` times the channel networks' mean log P(cmd | program); 0 unless
   /// `reranks(options)`.
