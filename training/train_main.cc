@@ -144,7 +144,10 @@ int eval_splits(const std::string& data_dir, const std::string& model_pattern,
         x->paper += r.t5_tcd_correct;
         x->n += 1;
       }
-      if (dump) {  // every row's readings, for offline reranking studies
+      if (dump) {
+        // Every row's readings, for offline studies (training/studies/): split, csv_row,
+        // pattern, nprops, utterance, clauses;backed_off;sentence_margin;sentence_correct;
+        // sentence_ltl, then per reading log_prob;correct;patterns;formula, best first.
         auto kinds = [&](const std::string& ltl) {
           std::string k;
           auto f = ltl::parse_lbt(ltl);
@@ -156,10 +159,15 @@ int eval_splits(const std::string& data_dir, const std::string& model_pattern,
             }
           return k.empty() ? std::string("other") : k;
         };
-        *dump << split << "\t" << r.pattern_type << "\t" << r.nprops << "\t" << r.utterance;
-        *dump << "\t" << reading.log_prob << " " << good << " " << kinds(reading.ltl);
+        *dump << split << "\t" << r.csv_row << "\t" << r.pattern_type << "\t" << r.nprops << "\t"
+              << r.utterance << "\t" << reading.clauses.size() << ";" << reading.backed_off << ";"
+              << reading.sentence_margin << ";"
+              << (reading.clauses.empty() ? 0 : int(same(reading.sentence_ltl))) << ";"
+              << reading.sentence_ltl;
+        *dump << "\t" << reading.log_prob << ";" << good << ";" << kinds(reading.ltl) << ";"
+              << reading.ltl;
         for (const auto& a : reading.alternatives)
-          *dump << "\t" << a.log_prob << " " << same(a.ltl) << " " << kinds(a.ltl);
+          *dump << "\t" << a.log_prob << ";" << same(a.ltl) << ";" << kinds(a.ltl) << ";" << a.ltl;
         *dump << "\n";
       }
       if (!good && std::getenv("L2L_SHOW_ERRORS"))
