@@ -193,6 +193,32 @@ bool gold_labels(std::span<const token> toks, std::span<const std::pair<std::siz
   return true;
 }
 
+/// Whether a token is a separator (, ; : ! ?), which no referring expression begins or ends
+/// with ("St." keeps its period).
+bool is_separator(std::string_view text, const token& t) {
+  return t.end == t.begin + 1 &&
+         std::string_view(",;:!?").find(text[t.begin]) != std::string_view::npos;
+}
+
+/// Whether the words from `k` on say that something is visited, up to four words on: a form of
+/// "be" and a participle of going somewhere ("it is visited", "it should not be visited", "it
+/// has been reached"), so that "it" before them is a place.
+template <class Word>
+bool is_passive_visit(const Word& word, std::size_t k) {
+  static constexpr std::string_view be[] = {"is", "be", "been", "was", "gets", "get"};
+  static constexpr std::string_view participle[] = {
+      "visited", "reached", "entered", "seen", "observed", "passed", "avoided", "left",
+      "explored", "approached", "found", "revisited"};
+  for (std::size_t j = k; j < k + 4; ++j) {
+    const std::string w = word(j);
+    if (w.empty()) return false;
+    if (std::find(std::begin(be), std::end(be), w) == std::end(be)) continue;
+    const std::string next = word(j + 1);
+    return std::find(std::begin(participle), std::end(participle), next) != std::end(participle);
+  }
+  return false;
+}
+
 }  // namespace
 
 std::vector<token> tokenize(std::string_view text) {
@@ -315,20 +341,29 @@ std::vector<span> tagger::find(std::string_view command) const {
       }
       std::size_t e = t + 1;
       while (e < y.size() && y[e] == k_i) ++e;
+      const std::size_t next = e;
+      // A separator is never part of a name: "locations: UPS" tagged from the colon is "UPS".
+      std::size_t first = t;
+      while (first < e && is_separator(command, toks[first])) ++first;
+      while (e > first && is_separator(command, toks[e - 1])) --e;
+      if (first == e) {
+        t = next;
+        continue;
+      }
       span s;
-      s.begin = toks[t].begin;
+      s.begin = toks[first].begin;
       s.end = toks[e - 1].end;
       s.text = std::string(command.substr(s.begin, s.end - s.begin));
       float m = std::numeric_limits<float>::infinity();
-      for (std::size_t k = t; k < e; ++k) m = std::min(m, margins[k]);
-      if (e < y.size()) m = std::min(m, margins[e]);  // the token after must really be outside
+      for (std::size_t k = t; k < next; ++k) m = std::min(m, margins[k]);
+      if (next < y.size()) m = std::min(m, margins[next]);  // the token after must really be outside
       s.confidence = m;
       if (m < 2.0f) {
         s.unsure = true;
         s.note = "low tagger margin";
       }
       out.push_back(std::move(s));
-      t = e;
+      t = next;
     }
   }
   resolve_pronouns(command, out);
@@ -341,7 +376,8 @@ void resolve_pronouns(std::string_view command, std::vector<span>& spans) {
       "reaching", "to", "at", "through", "avoid", "avoiding", "enter", "entered", "entering",
       "pass", "passing", "find", "found", "revisit", "revisiting", "from", "past", "into",
       "by", "near", "toward", "towards", "see", "hit", "approach", "exit", "exiting", "go",
-      "touch", "stop", "stay", "in", "of", "onto", "around", "return", "returning", "again"};
+      "touch", "stop", "stay", "in", "of", "onto", "around", "return", "returning", "again",
+      "except"};
   auto toks = tokenize(command);
   std::vector<span> added;
   for (std::size_t t = 1; t < toks.size(); ++t) {
@@ -351,8 +387,14 @@ void resolve_pronouns(std::string_view command, std::vector<span>& spans) {
       return toks[t].begin >= s.begin && toks[t].end <= s.end;
     });
     if (inside) continue;
-    std::string prev = lower(command.substr(toks[t - 1].begin, toks[t - 1].end - toks[t - 1].begin));
-    if (std::find(std::begin(before), std::end(before), prev) == std::end(before)) continue;
+    auto word = [&](std::size_t k) {
+      return k < toks.size() ? lower(command.substr(toks[k].begin, toks[k].end - toks[k].begin))
+                             : std::string();
+    };
+    const std::string prev = word(t - 1);
+    if (std::find(std::begin(before), std::end(before), prev) == std::end(before) &&
+        !is_passive_visit(word, t + 1))
+      continue;
     // "make it to", "do it": only when an expression precedes it.
     bool has_antecedent = std::any_of(spans.begin(), spans.end(), [&](const span& s) {
       return s.kind == span_kind::expression && s.end <= toks[t].begin;

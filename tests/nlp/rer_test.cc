@@ -103,6 +103,18 @@ TEST(RerPronouns, LinkToTheNearestEarlierExpression) {
   EXPECT_EQ(spans[1].kind, span_kind::pronoun);
   EXPECT_EQ(spans[1].text, "it");
   EXPECT_EQ(spans[1].antecedent, 0);
+  // The subject of a passive of going somewhere, and "except it", are places too.
+  cmd = "visit the bank . only after it is visited , go to Citibank , otherwise it should not be "
+        "visited , and it is important to visit nowhere except it";
+  spans = {{.begin = 6, .end = 14, .text = "the bank"}, {.begin = 50, .end = 58, .text = "Citibank"}};
+  resolve_pronouns(cmd, spans);
+  ASSERT_EQ(spans.size(), 5u);
+  EXPECT_EQ(spans[1].kind, span_kind::pronoun);
+  EXPECT_EQ(spans[1].begin, cmd.find("it is visited"));
+  EXPECT_EQ(spans[1].antecedent, 0);
+  EXPECT_EQ(spans[3].begin, cmd.find("it should"));
+  EXPECT_EQ(spans[3].antecedent, 2);
+  EXPECT_EQ(spans[4].begin, cmd.rfind("it"));  // "it is important" is no place
   // "make it" with nothing before is not a pronoun of a place.
   std::vector<span> none;
   resolve_pronouns("make it to the bank", none);
@@ -171,6 +183,23 @@ TEST(RerShipped, CountsConnectivesListsAndAttributes) {
   EXPECT_EQ(p[0].text, "Stuart St @ Tremont St");
   EXPECT_EQ(p[1].kind, span_kind::pronoun);
   EXPECT_EQ(p[1].antecedent, 0);
+}
+
+// A separator the tagger takes into a span is left out of it: the shipped tagger tags this
+// colon as the start of the first place, and the lifted command lost its place to
+// "locationsa" before.
+TEST(RerShipped, SeparatorsStayOutOfNames) {
+  tagger t = load_tagger(shipped_weights());
+  EXPECT_EQ(texts(t.find("reach all the following locations: UPS, Bon-e-jour, Betsy Ross House "
+                         "park, and the beauty salon")),
+            (std::vector<std::string>{"UPS", "Bon-e-jour", "Betsy Ross House park",
+                                      "the beauty salon"}));
+  for (const auto& c : held_out_commands(1, 4242))
+    for (const auto& s : t.find(c.rec.text)) {
+      ASSERT_FALSE(s.text.empty()) << c.rec.text;
+      EXPECT_EQ(std::string_view(",;:!?").find(s.text.front()), std::string_view::npos) << c.rec.text;
+      EXPECT_EQ(std::string_view(",;:!?").find(s.text.back()), std::string_view::npos) << c.rec.text;
+    }
 }
 
 // Retrains the shipped tagger with the recipe `lang2ltl train rer` uses (run: test_nlp

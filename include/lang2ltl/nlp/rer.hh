@@ -128,8 +128,9 @@ tagger load_tagger(const std::string& path);
 /// Writes `t.serialize()` to `path`; \throws lang2ltl::error{kind::io}.
 void save_tagger(const tagger& t, const std::string& path);
 
-/// Adds pronoun spans ("it" after a verb or preposition, with an earlier expression) to
-/// `spans` (kept in text order) and links each to the nearest preceding expression.
+/// Adds pronoun spans ("it" after a verb or preposition, or before a passive of going somewhere:
+/// "it is visited"; with an earlier expression) to `spans` (kept in text order) and links each to
+/// the nearest preceding expression.
 void resolve_pronouns(std::string_view command, std::vector<span>& spans);
 
 /// Span-set accuracy helpers for evaluation: true when the expression spans of `found` are
