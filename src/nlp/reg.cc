@@ -214,7 +214,7 @@ struct grounder::index {
   std::vector<entry> entries;
   std::vector<word_info> vocab;
   std::unordered_map<std::string, std::uint32_t> vocab_ids;
-  std::vector<std::string> cuisine_words;  ///< every cuisine word of the map
+  std::vector<std::string> cuisine_words;  ///< the cuisine words of the map, but kinds of place
   std::vector<std::string> streets;        ///< normalized addr:street values
   /// The map's words as `knows` matches them: spellings and base forms, WordNet senses (all and
   /// frequent), lemmas and derivations.
@@ -506,6 +506,15 @@ grounder::grounder(const maps::semantic_map& map, resources res, grounder_option
     (void)li++;
     ix.entries.push_back(std::move(e));
   }
+  // A word that names a kind of place on this map is no cuisine word, though a cuisine value
+  // has it ("coffee_shop" and a florist's shop: "the florist shop" must not cost the florist).
+  std::erase_if(ix.cuisine_words, [&](const std::string& w) {
+    return std::any_of(ix.entries.begin(), ix.entries.end(), [&](const index::entry& x) {
+      return std::any_of(x.words.begin(), x.words.end(), [&](const index::lm_word& lw) {
+        return lw.field == 1 && ix.vocab[lw.vocab].text == w;
+      });
+    });
+  });
   // what `knows` looks words up in
   for (const auto& v : ix.vocab) {
     ix.known.forms.insert(v.text);

@@ -277,6 +277,27 @@ TEST(Reg, AStreetAfterOnMatchesStreetsNotNames) {
   EXPECT_EQ(best(g, "the hall on Quarrybrook Drive"), "Quarrybrook Hall");
 }
 
+// "shop" of a cafe's cuisine "coffee_shop" is a kind of place, not a cuisine: a florist's shop
+// is not penalized for not serving it (it tied with the cafe before), and real cuisine words
+// still count against the restaurants that do not serve them.
+TEST(Reg, KindsOfPlaceAreNoCuisineWords) {
+  maps::semantic_map m("city");
+  m.add_landmark("Kettle Corner", {{"amenity", "cafe"}, {"cuisine", "coffee_shop"}});
+  m.add_landmark("Fenwick Blooms", {{"shop", "florist"}});
+  m.add_landmark("Rocco's", {{"amenity", "restaurant"}, {"cuisine", "pizza"}});
+  m.add_landmark("Dalby Grill", {{"amenity", "restaurant"}, {"cuisine", "burger"}});
+  for (const resources* r : {&shared_resources(), static_cast<const resources*>(nullptr)}) {
+    grounder g(m, r ? *r : resources{});
+    auto florist = g.ground("the florist shop");
+    EXPECT_EQ(florist.result, outcome::grounded);
+    EXPECT_EQ(florist.best.key, "Fenwick Blooms");
+    EXPECT_GT(florist.margin, 0.1);
+    EXPECT_EQ(best(g, "the coffee shop"), "Kettle Corner");
+    EXPECT_EQ(best(g, "the pizza restaurant"), "Rocco's");
+    EXPECT_EQ(best(g, "the burger restaurant"), "Dalby Grill");
+  }
+}
+
 /// Held-out city commands (lifted evaluation rows over the held-out databases) with the map.
 struct held_out_set {
   std::vector<rer::database> dbs;
