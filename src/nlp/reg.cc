@@ -45,6 +45,10 @@ constexpr std::string_view k_osm_markers[] = {"amenity", "shop", "tourism", "lei
 /// ("refrigerator" ~ "kitchen" by vectors 0.53, dropped anyway between WordNet-unrelated words).
 constexpr double k_min_anchor = 0.55;
 
+/// How much worse than its own best landmark a part of a joined expression may fit the whole's
+/// landmark (cross_check's joining of side-by-side expressions).
+constexpr double k_part_slack = 0.1;
+
 // Words of the task itself, not of places, that the tagger may take for an expression: nouns of
 // time, order and counting, and their usual modifiers ("the very next time step", "any order").
 constexpr std::string_view k_task_words[] = {
@@ -1064,10 +1068,16 @@ void cross_check(std::string_view command, std::vector<rer::span>& spans, const 
           const std::string whole(command.substr(merged.back().begin, s.end - merged.back().begin));
           const auto gw = g.ground(whole);
           const auto ga = g.ground(merged.back().text), gb = g.ground(s.text);
-          auto fits = [&](const grounding& part) {
-            return part.result != outcome::grounded || part.best.key == gw.best.key;
+          // A part fits when it grounds nowhere, grounds to the whole's landmark, or fits that
+          // landmark nearly as well as its own best: "fast food restaurant" of "five guys fast
+          // food restaurant" is any fast-food place, a little more Chipotle than Five Guys.
+          auto fits = [&](const grounding& part, const std::string& text) {
+            if (part.result != outcome::grounded || part.best.key == gw.best.key) return true;
+            for (const auto& c : g.rank(text))
+              if (c.landmark == gw.best.landmark) return c.score >= part.best.score - k_part_slack;
+            return false;
           };
-          if (gw.result == outcome::grounded && fits(ga) && fits(gb)) {
+          if (gw.result == outcome::grounded && fits(ga, merged.back().text) && fits(gb, s.text)) {
             merged.back().end = s.end;
             merged.back().text = whole;
             merged.back().note = "joined: both parts describe one landmark";

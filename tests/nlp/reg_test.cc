@@ -180,6 +180,34 @@ TEST(Reg, CrossCheckWidensAddsAndDrops) {
   EXPECT_EQ(spans.back().antecedent, 2);
 }
 
+// A name and a description side by side are joined when the description fits the name's
+// landmark nearly as well as its own best: on the Houston map "fast food restaurant" alone is
+// a little more Chipotle (0.93) than Five Guys (0.88), and it was left a place of its own.
+// Two names side by side stay two.
+TEST(Reg, CrossCheckJoinsANameAndItsDescription) {
+  grounder g(load_map(std::string(L2L_SHARED_DIR) + "/data/osm_landmarks/houston.json"),
+             have_resources() ? shared_resources() : resources{});
+  auto check = [&](const std::string& cmd, std::vector<std::string> tagged) {
+    std::vector<rer::span> spans;
+    for (const auto& t : tagged) {
+      rer::span x;
+      x.begin = cmd.find(t);
+      x.end = x.begin + t.size();
+      x.text = t;
+      spans.push_back(x);
+    }
+    cross_check(cmd, spans, g);
+    std::vector<std::string> got;
+    for (const auto& x : spans) got.push_back(x.text);
+    return got;
+  };
+  using texts = std::vector<std::string>;
+  EXPECT_EQ(check("then go to five guys fast food restaurant", {"five guys", "fast food restaurant"}),
+            (texts{"five guys fast food restaurant"}));
+  EXPECT_EQ(check("visit Five Guys Chipotle", {"Five Guys", "Chipotle"}),
+            (texts{"Five Guys", "Chipotle"}));
+}
+
 // The edges of tagged spans are fitted to the map: words it does not know in front or behind go,
 // its streets and the landmark's type words after a span come in, two landmarks in one span
 // are split, an untagged "the <type of one landmark>" is added, and names that hold "and" or a
