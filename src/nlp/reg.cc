@@ -780,7 +780,10 @@ void trim_unknown_lead(std::string_view command, const std::vector<rer::token>& 
     if (!stop) unknown_seen = true;
     const bool first_of_command = k == 1 && !stop && s.begin == toks.front().begin;
     const bool links = w == "to" || w == "of" || w == "for" || w == "from";
-    if (!(links && unknown_seen) && !first_of_command) continue;
+    // An unknown word before an exact name ("make sure office depot" tagged from "sure") goes
+    // when the whole grounds nowhere.
+    const bool before_name = !stop;
+    if (!(links && unknown_seen) && !first_of_command && !before_name) continue;
     const std::string next = lower_token(command, ts[k]);
     if (in(k_stop, next) && !is_article(next)) continue;
     if (!whole) {
@@ -788,8 +791,12 @@ void trim_unknown_lead(std::string_view command, const std::vector<rer::token>& 
       if (whole->best.score > 1.0) return;  // an exact name
     }
     const auto rest = g.ground(command.substr(ts[k].begin, s.end - ts[k].begin));
-    if (rest.result == outcome::grounded && (whole->result != outcome::grounded || rest.best.key == whole->best.key))
+    if (rest.result != outcome::grounded) continue;
+    if ((links && unknown_seen) || first_of_command) {
+      if (whole->result != outcome::grounded || rest.best.key == whole->best.key) cut = k;
+    } else if (whole->result != outcome::grounded && rest.best.score > 1.0) {
       cut = k;
+    }
   }
   if (cut == 0) return;
   set_bounds(s, command, ts[cut].begin, s.end);

@@ -180,11 +180,11 @@ TEST(Reg, CrossCheckWidensAddsAndDrops) {
   EXPECT_EQ(spans.back().antecedent, 2);
 }
 
-// A name and a description side by side are joined when the description fits the name's
-// landmark nearly as well as its own best: on the Houston map "fast food restaurant" alone is
-// a little more Chipotle (0.93) than Five Guys (0.88), and it was left a place of its own.
-// Two names side by side stay two.
-TEST(Reg, CrossCheckJoinsANameAndItsDescription) {
+// Span edges on a real city map. A name and a description side by side are joined when the
+// description fits the name's landmark nearly as well as its own best: on the Houston map
+// "fast food restaurant" alone is a little more Chipotle (0.93) than Five Guys (0.88), and it
+// was left a place of its own. Two names side by side stay two.
+TEST(Reg, CrossCheckFitsSpansOnACityMap) {
   grounder g(load_map(std::string(L2L_SHARED_DIR) + "/data/osm_landmarks/houston.json"),
              have_resources() ? shared_resources() : resources{});
   auto check = [&](const std::string& cmd, std::vector<std::string> tagged) {
@@ -206,6 +206,10 @@ TEST(Reg, CrossCheckJoinsANameAndItsDescription) {
             (texts{"five guys fast food restaurant"}));
   EXPECT_EQ(check("visit Five Guys Chipotle", {"Five Guys", "Chipotle"}),
             (texts{"Five Guys", "Chipotle"}));
+  // A word the map does not know before an exact name goes when the whole grounds nowhere
+  // ("sure office depot" is ambiguous among the map's offices).
+  EXPECT_EQ(check("make sure office depot is visited", {"sure office depot"}),
+            (texts{"office depot"}));
 }
 
 // The edges of tagged spans are fitted to the map: words it does not know in front or behind go,
