@@ -180,6 +180,27 @@ TEST(Reg, CrossCheckWidensAddsAndDrops) {
   EXPECT_EQ(spans.back().antecedent, 2);
 }
 
+/// The span texts `cross_check` makes of the tagged texts, each found in `cmd` after the one
+/// before.
+std::vector<std::string> cross_checked(const std::string& cmd, const std::vector<std::string>& tagged,
+                                       const grounder& g) {
+  std::vector<rer::span> spans;
+  std::size_t from = 0;
+  for (const auto& t : tagged) {
+    rer::span x;
+    x.begin = cmd.find(t, from);
+    EXPECT_NE(x.begin, std::string::npos) << t;
+    x.end = x.begin + t.size();
+    x.text = t;
+    from = x.end;
+    spans.push_back(x);
+  }
+  cross_check(cmd, spans, g);
+  std::vector<std::string> got;
+  for (const auto& s : spans) got.push_back(s.text);
+  return got;
+}
+
 // Span edges on a real city map. A name and a description side by side are joined when the
 // description fits the name's landmark nearly as well as its own best: on the Houston map
 // "fast food restaurant" alone is a little more Chipotle (0.93) than Five Guys (0.88), and it
@@ -187,19 +208,8 @@ TEST(Reg, CrossCheckWidensAddsAndDrops) {
 TEST(Reg, CrossCheckFitsSpansOnACityMap) {
   grounder g(load_map(std::string(L2L_SHARED_DIR) + "/data/osm_landmarks/houston.json"),
              have_resources() ? shared_resources() : resources{});
-  auto check = [&](const std::string& cmd, std::vector<std::string> tagged) {
-    std::vector<rer::span> spans;
-    for (const auto& t : tagged) {
-      rer::span x;
-      x.begin = cmd.find(t);
-      x.end = x.begin + t.size();
-      x.text = t;
-      spans.push_back(x);
-    }
-    cross_check(cmd, spans, g);
-    std::vector<std::string> got;
-    for (const auto& x : spans) got.push_back(x.text);
-    return got;
+  auto check = [&](const std::string& cmd, const std::vector<std::string>& tagged) {
+    return cross_checked(cmd, tagged, g);
   };
   using texts = std::vector<std::string>;
   EXPECT_EQ(check("then go to five guys fast food restaurant", {"five guys", "fast food restaurant"}),
@@ -225,22 +235,8 @@ TEST(Reg, CrossCheckFitsSpanEdgesToTheMap) {
   m.add_landmark("Smith and Wollensky", {{"amenity", "restaurant"}});
   m.add_landmark("Clock Tower", {{"tourism", "attraction"}});
   grounder g(m, have_resources() ? shared_resources() : resources{});
-  auto check = [&](const std::string& cmd, std::vector<std::string> tagged) {
-    std::vector<rer::span> spans;
-    std::size_t from = 0;
-    for (const auto& t : tagged) {
-      rer::span x;
-      x.begin = cmd.find(t, from);
-      EXPECT_NE(x.begin, std::string::npos) << t;
-      x.end = x.begin + t.size();
-      x.text = t;
-      from = x.end;
-      spans.push_back(x);
-    }
-    cross_check(cmd, spans, g);
-    std::vector<std::string> got;
-    for (const auto& s : spans) got.push_back(s.text);
-    return got;
+  auto check = [&](const std::string& cmd, const std::vector<std::string>& tagged) {
+    return cross_checked(cmd, tagged, g);
   };
   using texts = std::vector<std::string>;
   // "the response" + "to" + the bakery is joined as one description, then trimmed to the place
