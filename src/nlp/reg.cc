@@ -512,13 +512,11 @@ grounder::grounder(const maps::semantic_map& map, resources res, grounder_option
   }
   // A word that names a kind of place on this map is no cuisine word, though a cuisine value
   // has it ("coffee_shop" and a florist's shop: "the florist shop" must not cost the florist).
-  std::erase_if(ix.cuisine_words, [&](const std::string& w) {
-    return std::any_of(ix.entries.begin(), ix.entries.end(), [&](const index::entry& x) {
-      return std::any_of(x.words.begin(), x.words.end(), [&](const index::lm_word& lw) {
-        return lw.field == 1 && ix.vocab[lw.vocab].text == w;
-      });
-    });
-  });
+  std::unordered_set<std::string_view> kinds;
+  for (const auto& x : ix.entries)
+    for (const auto& lw : x.words)
+      if (lw.field == 1) kinds.insert(ix.vocab[lw.vocab].text);
+  std::erase_if(ix.cuisine_words, [&](const std::string& w) { return kinds.contains(w); });
   // what `knows` looks words up in
   for (const auto& v : ix.vocab) {
     ix.known.forms.insert(v.text);
@@ -780,10 +778,9 @@ void trim_unknown_lead(std::string_view command, const std::vector<rer::token>& 
     if (!stop) unknown_seen = true;
     const bool first_of_command = k == 1 && !stop && s.begin == toks.front().begin;
     const bool links = w == "to" || w == "of" || w == "for" || w == "from";
-    // An unknown word before an exact name ("make sure office depot" tagged from "sure") goes
-    // when the whole grounds nowhere.
-    const bool before_name = !stop;
-    if (!(links && unknown_seen) && !first_of_command && !before_name) continue;
+    // A cut after an unknown word (it may stand before an exact name: "make sure office
+    // depot" tagged from "sure"), or after a link that follows one.
+    if (stop && !(links && unknown_seen)) continue;
     const std::string next = lower_token(command, ts[k]);
     if (in(k_stop, next) && !is_article(next)) continue;
     if (!whole) {
@@ -795,7 +792,7 @@ void trim_unknown_lead(std::string_view command, const std::vector<rer::token>& 
     if ((links && unknown_seen) || first_of_command) {
       if (whole->result != outcome::grounded || rest.best.key == whole->best.key) cut = k;
     } else if (whole->result != outcome::grounded && rest.best.score > 1.0) {
-      cut = k;
+      cut = k;  // an exact name after unknown words, where the whole grounds nowhere
     }
   }
   if (cut == 0) return;

@@ -379,18 +379,17 @@ void resolve_pronouns(std::string_view command, std::vector<span>& spans) {
       "touch", "stop", "stay", "in", "of", "onto", "around", "return", "returning", "again",
       "except"};
   auto toks = tokenize(command);
+  auto word = [&](std::size_t k) {  // token k, lower case; empty past the end
+    return k < toks.size() ? lower(command.substr(toks[k].begin, toks[k].end - toks[k].begin))
+                           : std::string();
+  };
   std::vector<span> added;
   for (std::size_t t = 1; t < toks.size(); ++t) {
-    std::string w = lower(command.substr(toks[t].begin, toks[t].end - toks[t].begin));
-    if (w != "it") continue;
+    if (word(t) != "it") continue;
     bool inside = std::any_of(spans.begin(), spans.end(), [&](const span& s) {
       return toks[t].begin >= s.begin && toks[t].end <= s.end;
     });
     if (inside) continue;
-    auto word = [&](std::size_t k) {
-      return k < toks.size() ? lower(command.substr(toks[k].begin, toks[k].end - toks[k].begin))
-                             : std::string();
-    };
     const std::string prev = word(t - 1);
     if (std::find(std::begin(before), std::end(before), prev) == std::end(before) &&
         !is_passive_visit(word, t + 1))
