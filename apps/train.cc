@@ -24,8 +24,9 @@ struct train_args {
   int synthetic = 10000, min_type = 120, validation = 0;
   float short_parts = 0, shared_places = 0, either = 0, open_bias = 0,
         reused_places = static_cast<float>(data::synth_options{}.reused_places);
-  std::string vectors;
-  std::vector<std::string> validation_types;
+  std::string vectors, init;
+  std::vector<std::string> validation_types, extra;
+  int init_member = 0;
   unsigned long seed = 1;
 };
 
@@ -123,6 +124,19 @@ command add_train(CLI::App& root) {
   lifted->add_flag("--no-pattern-classifier", args->no_pattern_classifier,
                    "export the network alone, without the arity-free pattern classifier trained on "
                    "the same corpus (docs/training.md, \"The arity-free pattern classifier\")");
+  lifted->add_option("--init", args->init,
+                     "fine-tune: start from a network of this model file (its shape, words and "
+                     "weights) instead of a fresh one; give few --epochs (docs/training.md, "
+                     "\"Fine-tuning\")")
+      ->check(CLI::ExistingFile);
+  lifted->add_option("--init-member", args->init_member,
+                     "which of the file's networks to start from (0-based; an ensemble file holds "
+                     "several)")
+      ->check(CLI::Range(0, 63));
+  lifted->add_option("--extra", args->extra,
+                     "more human rows: CSV files of the dataset's format (pattern_type,props,"
+                     "utterance,ltl_formula), e.g. your own phrasings")
+      ->check(CLI::ExistingFile);
   lifted->add_flag("--resume", args->resume, "continue from the checkpoint in --work");
   lifted->add_flag("--no-progress", args->no_progress, "no progress bar");
   auto rer = std::make_shared<command>(add_train_rer(*c.app));
@@ -149,6 +163,9 @@ command add_train(CLI::App& root) {
     o.channel = args->channel;
     o.pattern_classifier = !args->channel && !args->no_pattern_classifier;
     o.resume = args->resume;
+    o.init = args->init;
+    o.init_member = args->init_member;
+    o.extra_csv = args->extra;
     o.threads = args->threads;
     o.epochs = args->epochs;
     o.batch = args->batch;

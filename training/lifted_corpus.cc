@@ -385,6 +385,14 @@ corpus build_corpus(const std::string& data_dir, const corpus_options& o) {
     c.held = data::held_out_by(rows, tsv.value);
     rows = data::training_rows(rows, tsv.value);
   }
+  for (const auto& path : o.extra_csv) {
+    auto more = data::parse_lifted_csv(read_file(path));
+    if (!more.ok()) throw error(error::kind::input, path + ": " + more.message());
+    for (auto& r : more.value) r.csv_row = -1;  // not a row of the dataset's CSV
+    c.extra_rows += static_cast<int>(more.value.size());
+    rows.insert(rows.end(), std::make_move_iterator(more.value.begin()),
+                std::make_move_iterator(more.value.end()));
+  }
   if (!o.validation_types.empty()) {
     for (const auto& t : o.validation_types)
       if (!ltl::pattern_from_name(t) || !ltl::in_paper_dataset(*ltl::pattern_from_name(t)))
@@ -449,8 +457,9 @@ corpus build_corpus(const std::string& data_dir, const corpus_options& o) {
     const std::size_t rows_before = human.size();
     for (std::size_t i = 0; i < rows_before; ++i) {
       const auto& r = rows[human_row[i]];
+      if (r.csv_row < 0) continue;  // an extra_csv row: no punctuated version
       const auto at = static_cast<std::size_t>(r.csv_row);
-      if (r.csv_row < 0 || at >= pun.value.size() || pun.value[at].ltl != r.ltl ||
+      if (at >= pun.value.size() || pun.value[at].ltl != r.ltl ||
           pun.value[at].pattern_type != r.pattern_type)
         throw error(error::kind::input, "punctuated lifted CSV: row " + std::to_string(r.csv_row) +
                                             " is not the plain CSV's row");

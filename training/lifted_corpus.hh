@@ -34,6 +34,9 @@ struct pair_example {
 
 struct corpus_options {
   std::string split;             ///< empty: all human rows (the default model)
+  /// More human rows, from CSV files of the dataset's format (`pattern_type,props,utterance,
+  /// ltl_formula`): a user's own phrasings, trained on like the split's rows (fine-tuning).
+  std::vector<std::string> extra_csv;
   nlp::target_style style = nlp::target_style::macro;
   int human_repeat = 4;          ///< each human row appears this many times per epoch
   int max_list = 7;              ///< synthetic list lengths 1..max_list
@@ -84,6 +87,7 @@ struct corpus {
   std::vector<pair_example> examples;
   std::size_t human_rows = 0;       ///< distinct human rows used
   std::size_t skipped_rows = 0;     ///< rows with no program (a letter missing from the text)
+  int extra_rows = 0;               ///< rows read from corpus_options::extra_csv
   std::size_t synthetic = 0;
   std::size_t grammar_synthetic = 0;  ///< of `synthetic`, drawn from data::synthesizer
   std::size_t postposed = 0;        ///< rows added by `corpus_options::postposed_clauses`

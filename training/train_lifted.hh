@@ -21,6 +21,14 @@ struct train_options {
   std::string out;               ///< the exported weights file
   std::string work_dir;          ///< checkpoints and logs
   bool resume = false;           ///< continue from work_dir's checkpoint
+  /// Fine-tuning: a model file whose network member `init_member` (0-based, counting the
+  /// lifted-translator networks only) the training starts from, with its shape, its words
+  /// (words new to it start as their unknown-word-map neighbour's row) and its program tokens.
+  /// Empty: a fresh network of the shape below.
+  std::string init;
+  int init_member = 0;
+  /// More human rows (corpus_options::extra_csv).
+  std::vector<std::string> extra_csv;
   int threads = 1;
   int epochs = 8;
   int batch = 64;

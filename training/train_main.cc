@@ -338,7 +338,8 @@ int main(int argc, char** argv) {
       if (k >= members.size())
         throw std::invalid_argument(std::string(argv[3]) + " has " + std::to_string(members.size()) + " members");
       model::save_weights(members[k], argv[2]);
-      if (!nlp::is_channel_model(members[k])) (void)nlp::load_lifted_translator(argv[2]);  // checks it loads
+      if (!nlp::is_channel_model(members[k]) && !nlp::is_pattern_classifier(members[k]))
+        (void)nlp::load_lifted_translator(argv[2]);  // checks it loads
       std::cerr << "wrote " << argv[2] << ": member " << k << " of " << argv[3] << "\n";
       return 0;
     }
@@ -451,6 +452,8 @@ int main(int argc, char** argv) {
         if (k == "word_dropout") { o.word_dropout = std::stof(a.substr(eq + 1)); continue; }
         if (k == "lr") { o.lr = std::stof(a.substr(eq + 1)); continue; }
         if (k == "vectors") { o.vectors = a.substr(eq + 1); continue; }
+        if (k == "init") { o.init = a.substr(eq + 1); continue; }
+        if (k == "extra") { o.extra_csv.push_back(a.substr(eq + 1)); continue; }
         if (k == "oov_min_cosine") { o.oov_min_cosine = std::stof(a.substr(eq + 1)); continue; }
         int v = std::stoi(a.substr(eq + 1));
         if (k == "emb") o.emb = v;
@@ -465,6 +468,7 @@ int main(int argc, char** argv) {
         else if (k == "min_type") o.min_type_examples = v;
         else if (k == "validation") o.validation = v;
         else if (k == "oov_words") o.oov_words = v;
+        else if (k == "init_member") o.init_member = v;
         else throw std::invalid_argument("unknown option " + k);
       }
       return training::train_lifted(o, std::cerr);

@@ -12,6 +12,7 @@
 #include <iomanip>
 #include <iostream>
 #include <numeric>
+#include <optional>
 #include <random>
 #include <sstream>
 
@@ -21,6 +22,7 @@
 #include "lang2ltl/model/weights.hh"
 #include "lang2ltl/nlp/lifted_translator.hh"
 #include "lang2ltl/nlp/pattern_classifier.hh"
+#include "lang2ltl/nlp/word_table.hh"
 #include "lifted_corpus.hh"
 #include "macro_factors.hh"
 #include "oov_map.hh"
@@ -244,6 +246,56 @@ model::weights with_pattern_classifier(model::weights net, const corpus& corp, s
   return model::make_ensemble(std::move(members));
 }
 
+// Network member k of the model file at `path` (pattern classifiers and channel networks are
+// not counted), for fine-tuning; only the plain output layer's networks.
+model::weights initial_network(const std::string& path, int k) {
+  int n = 0;
+  for (auto& m : model::ensemble_members(model::load_weights(path))) {
+    if (m.meta.count("model") == 0 || m.meta.at("model") != "lifted_translator") continue;
+    if (n++ != k) continue;
+    if (m.meta.count("factored_output") != 0)
+      throw error(error::kind::input, "init: " + path + " member " + std::to_string(k) +
+                                          " has a factored output layer; only plain networks are fine-tuned");
+    return std::move(m);
+  }
+  throw error(error::kind::input, "init: " + path + " has " + std::to_string(n) +
+                                      " lifted-translator network(s), no member " + std::to_string(k));
+}
+
+// Copies `w` (initial_network) into `net`, whose vocabulary `vocab` begins with `words`' and
+// whose program tokens begin with the file's. A word the file does not know starts as the
+// network read it: the row of the word its unknown-word map sends it to, else <unk>'s. A
+// program token the file does not know keeps its initialized rows.
+void start_from(lifted_net& net, const model::weights& w, const nlp::word_table& words,
+                const nlp::vocabulary& vocab, std::ostream& log) {
+  torch::NoGradGuard ng;
+  int mapped = 0;
+  for (auto& p : net->named_parameters()) {
+    const auto name = export_name(p.key());
+    const auto it = w.tensors.find(name);
+    if (it == w.tensors.end()) throw error(error::kind::model, "init: the file has no tensor " + name);
+    const auto& t = it->second;
+    auto src = torch::from_blob(const_cast<float*>(t.data.data()), t.shape, torch::kFloat32);
+    auto dst = p.value();
+    const bool by_rows = name == "enc.embedding" || name == "dec.embedding" || name == "out.weight" ||
+                         name == "out.bias";
+    const bool fits = src.dim() == dst.dim() && (by_rows ? src.size(0) <= dst.size(0) : src.size(0) == dst.size(0)) &&
+                      src.sizes().slice(1) == dst.sizes().slice(1);
+    if (!fits) throw error(error::kind::model, "init: tensor " + name + " has another shape than this network's");
+    dst.slice(0, 0, src.size(0)).copy_(src);
+    if (name != "enc.embedding") continue;
+    for (auto id = static_cast<std::int32_t>(words.vocab.size()); id < static_cast<std::int32_t>(vocab.size()); ++id)
+      if (const auto o = words.oov.find(vocab.token(id)); o != words.oov.end()) {
+        dst[id].copy_(src[o->second]);
+        ++mapped;
+      } else {
+        dst[id].copy_(src[nlp::vocabulary::unk_id]);
+      }
+  }
+  log << "init: started from a network of " << words.vocab.size() << " words; " << vocab.size() - words.vocab.size()
+      << " words new to it, " << mapped << " of them from their unknown-word-map neighbour, the rest from <unk>\n";
+}
+
 }  // namespace
 
 int train_lifted(const train_options& o, std::ostream& log) {
@@ -257,6 +309,7 @@ int train_lifted(const train_options& o, std::ostream& log) {
   torch::set_num_threads(std::max(1, o.threads));
   corpus_options co;
   co.split = o.split;
+  co.extra_csv = o.extra_csv;
   co.style = o.style;
   co.seed = o.seed;
   co.compositions = o.compositions;
@@ -276,7 +329,17 @@ int train_lifted(const train_options& o, std::ostream& log) {
   auto corp = build_corpus(o.data_dir, co);
   if (o.reversed_lists)
     for (auto& e : corp.examples) e.program = nlp::mark_reversed_lists(e.program);
-  auto vocab = build_vocabulary(corp);
+  // fine-tuning: the starting network's words first, in its order, then the corpus's new ones
+  std::optional<model::weights> start;
+  std::optional<nlp::word_table> start_words;
+  if (!o.init.empty()) {
+    if (o.channel) throw error(error::kind::input, "init: the channel network is not fine-tuned");
+    start = initial_network(o.init, o.init_member);
+    start_words = nlp::word_table::read(*start, "source_vocab", start->meta_int("vocab_in"));
+  }
+  auto vocab = start_words ? start_words->vocab : nlp::vocabulary{};
+  const auto corpus_words = build_vocabulary(corp);
+  for (const auto& t : corpus_words.tokens()) vocab.add(t);
   const auto first_word = static_cast<std::int64_t>(2 + nlp::max_slots + nlp::max_counts);
   // the channel network's command side: the words' ids, then <s> and </s> (nlp/channel.hh)
   const auto command_bos = static_cast<std::int64_t>(vocab.size());
@@ -303,7 +366,9 @@ int train_lifted(const train_options& o, std::ostream& log) {
     ex.push_back(std::move(x));
   }
   log << "lifted corpus" << (o.split.empty() ? std::string(" (all human data)") : " (split " + o.split + ")")
-      << ": " << corp.human_rows << " human rows (" << corp.skipped_rows << " skipped), "
+      << ": " << corp.human_rows << " human rows (" << corp.skipped_rows << " skipped"
+      << (corp.extra_rows > 0 ? ", " + std::to_string(corp.extra_rows) + " read from extra files" : std::string())
+      << "), "
       << corp.synthetic << " synthetic (" << corp.grammar_synthetic << " from the grammar, "
       << corp.dropped_leaks << " dropped as held-out instances), ";
   if (o.postposed_clauses) log << corp.postposed << " rows with their opening clause last, ";
@@ -312,14 +377,20 @@ int train_lifted(const train_options& o, std::ostream& log) {
 
   const auto n_program = static_cast<int>(nlp::program_tokens().size());
   const auto n_words = static_cast<int>(vocab.size());
+  // the shape: the starting network's when fine-tuning
+  const auto shape = [&](const char* key, int fresh) { return start ? start->meta_int(key) : fresh; };
   net_config cfg{o.channel ? n_program : n_words, o.channel ? n_words + 2 : n_program,
-                 o.emb, o.enc_hidden, o.enc_layers, o.dec_hidden, o.dec_layers, o.dropout};
+                 shape("emb", o.emb), shape("enc_hidden", o.enc_hidden), shape("enc_layers", o.enc_layers),
+                 shape("dec_hidden", o.dec_hidden), shape("dec_layers", o.dec_layers), o.dropout};
+  if (start && o.factored_output != train_options::factoring::none)
+    throw error(error::kind::input, "init: fine-tuning keeps the plain output layer (no factored output)");
   if (o.factored_output != train_options::factoring::none) {
     cfg.factors = factor_matrix(o.factored_output == train_options::factoring::average,
                                 o.operator_factors);
     cfg.factors_summed = o.factored_output == train_options::factoring::sum;
   }
   lifted_net net(cfg);
+  if (start) start_from(net, *start, *start_words, vocab, log);
   // With o.open_untargeted, the tokens no target uses (a held-out type's macro) leave the
   // training softmax: the loss does not teach that they never come, and their factored scores
   // are learned only through the factors they share.
@@ -358,6 +429,11 @@ int train_lifted(const train_options& o, std::ostream& log) {
   meta["split"] = o.split.empty() ? "all" : o.split;
   meta["seed"] = std::to_string(o.seed);
   meta["epochs"] = std::to_string(o.epochs);
+  if (!o.extra_csv.empty()) meta["extra_rows"] = std::to_string(corp.extra_rows);
+  if (start) {
+    meta["init"] = o.init + " member " + std::to_string(o.init_member);
+    if (const auto it = start->meta.find("seed"); it != start->meta.end()) meta["init_seed"] = it->second;
+  }
   meta["target_style"] = o.style == nlp::target_style::macro ? "macro" : "raw";
   if (o.factored_output != train_options::factoring::none) {
     meta["factored_output"] = o.factored_output == train_options::factoring::average ? "average" : "sum";

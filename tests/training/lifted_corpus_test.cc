@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
@@ -358,6 +359,48 @@ TEST(LiftedCorpus, ValidationTypesAreHeldOutLikeATypeHoldout) {
     EXPECT_EQ(x.which(), error::kind::input);
     EXPECT_NE(std::string(x.what()).find("visits"), std::string::npos);
   }
+}
+
+TEST(LiftedCorpus, ExtraRowsAreTrainedOnAsHumanRows) {
+  const std::string data_dir = std::string(L2L_SHARED_DIR) + "/data";
+  const auto dir = std::filesystem::temp_directory_path() / "l2l_extra_rows_test";
+  std::filesystem::create_directories(dir);
+  const auto csv = (dir / "mine.csv").string();
+  {
+    std::ofstream f(csv);
+    f << "pattern_type,props,utterance,ltl_formula\n"
+         "patrolling,\"['a', 'b']\",never cease roaming between a and b,& G F a G F b\n"
+         "visit,['a'],swing past a,F a\n";
+  }
+  corpus_options o;
+  o.split = "utt_0.2_0";
+  o.compositions = 0;
+  const auto plain = build_corpus(data_dir, o);
+  o.extra_csv = {csv};
+  o.postposed_clauses = true;  // extra rows have no punctuated version: left alone
+  const auto c = build_corpus(data_dir, o);
+  EXPECT_EQ(c.extra_rows, 2);
+  EXPECT_EQ(c.human_rows, plain.human_rows + 2);
+  const auto has = [&](std::string_view source, std::string_view program) {
+    return std::any_of(c.examples.begin(), c.examples.end(), [&](const pair_example& e) {
+      return e.human && joined(e.source) == source && joined(e.program) == program;
+    });
+  };
+  EXPECT_TRUE(has("never cease roaming between @0 and @1", "patrolling @0 @1 ;"));
+  EXPECT_TRUE(has("swing past @0", "visit @0 ;"));
+
+  {
+    std::ofstream f(csv);
+    f << "pattern_type,props,utterance,ltl_formula\nvisit,['a'],\"swing past a,F a\n";
+  }
+  try {
+    build_corpus(data_dir, o);
+    FAIL() << "a malformed extra CSV was accepted";
+  } catch (const error& x) {
+    EXPECT_EQ(x.which(), error::kind::input);
+    EXPECT_NE(std::string(x.what()).find("mine.csv"), std::string::npos) << x.what();
+  }
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
