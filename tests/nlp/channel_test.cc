@@ -52,7 +52,7 @@ float likelihood(std::string_view command, const std::vector<std::string>& progr
 
 TEST(ChannelModel, TravelsInAnEnsembleFileBesideTheDecodingMembers) {
   EXPECT_EQ(reranking_translator().channel_size(), 1u);
-  EXPECT_EQ(reranking_translator().ensemble_size(), 2u);
+  EXPECT_EQ(reranking_translator().ensemble_size(), 4u);
   EXPECT_EQ(load_lifted_translator(std::string(L2L_SOURCE_DIR) + "/models/lifted_utt_0.2_0.l2lw")
                 .channel_size(),
             0u);

@@ -8,6 +8,7 @@
 
 #include "lang2ltl/core/error.hh"
 #include "lang2ltl/ltl/parse.hh"
+#include "lang2ltl/model/weights.hh"
 #include "lang2ltl/nlp/lifted_translator.hh"
 #include "lang2ltl/nlp/program.hh"
 
@@ -107,12 +108,17 @@ TEST(LiftedTranslator, AStrongConnectiveAlwaysConjoins) {
   EXPECT_TRUE(shipped().translate("visit b in addition to a").clauses.empty());
 }
 
-// The utt_0.2_2 model's likeliest single program for this test sentence is "never visit any",
-// but it spreads more probability over patrolling programs that list the places in other
-// orders: summed by meaning, patrolling wins.
+// The utt_0.2_2 file's first two networks (those of 2026-12-17; the file's other two are them
+// fine-tuned) make "never visit any" the likeliest single program for this test sentence, but
+// spread more probability over patrolling programs that list the places in other orders:
+// summed by meaning, patrolling wins. (With all four networks patrolling wins outright.)
 TEST(LiftedTranslator, TheLikeliestMeaningSumsItsSpellings) {
-  static const lifted_translator split_model =
-      load_lifted_translator(std::string(L2L_SOURCE_DIR) + "/models/lifted_utt_0.2_2.l2lw");
+  static const lifted_translator split_model = [] {
+    auto members = model::ensemble_members(
+        model::load_weights(std::string(L2L_SOURCE_DIR) + "/models/lifted_utt_0.2_2.l2lw"));
+    members.resize(2);
+    return lifted_translator(model::make_ensemble(std::move(members)));
+  }();
   const std::string cmd = "you are not allowed to cease exploring a b c d and h";
   const auto program = split_model.translate(cmd, {.likeliest_language = false});
   EXPECT_EQ(program.ltl, pattern("global_avoidance", {"a", "b", "c", "d", "h"}));
