@@ -126,8 +126,8 @@ command add_train(CLI::App& root) {
                    "the same corpus (docs/training.md, \"The arity-free pattern classifier\")");
   lifted->add_option("--init", args->init,
                      "fine-tune: start from a network of this model file (its shape, words and "
-                     "weights) instead of a fresh one; give few --epochs (docs/training.md, "
-                     "\"Fine-tuning\")")
+                     "weights) instead of a fresh one, trained on the same split; give few --epochs "
+                     "(docs/training.md, \"Fine-tuning and snapshot members\")")
       ->check(CLI::ExistingFile);
   lifted->add_option("--init-member", args->init_member,
                      "which of the file's networks to start from (0-based; an ensemble file holds "

@@ -23,8 +23,9 @@ struct train_options {
   bool resume = false;           ///< continue from work_dir's checkpoint
   /// Fine-tuning: a model file whose network member `init_member` (0-based, counting the
   /// lifted-translator networks only) the training starts from, with its shape, its words
-  /// (words new to it start as their unknown-word-map neighbour's row) and its program tokens.
-  /// Empty: a fresh network of the shape below.
+  /// (a word new to it starts as its unknown-word-map neighbour's row, else as <unk>'s) and its
+  /// program tokens; it must have been trained on `split`. Empty: a fresh network of the shape
+  /// below.
   std::string init;
   int init_member = 0;
   /// More human rows (corpus_options::extra_csv).

@@ -292,8 +292,9 @@ void start_from(lifted_net& net, const model::weights& w, const nlp::word_table&
         dst[id].copy_(src[nlp::vocabulary::unk_id]);
       }
   }
-  log << "init: started from a network of " << words.vocab.size() << " words; " << vocab.size() - words.vocab.size()
-      << " words new to it, " << mapped << " of them from their unknown-word-map neighbour, the rest from <unk>\n";
+  log << "init: started from a network of " << words.vocab.size() << " words; new to it: "
+      << vocab.size() - words.vocab.size() << " (" << mapped
+      << " starting as their unknown-word-map neighbour, the rest as <unk>)\n";
 }
 
 }  // namespace
@@ -335,6 +336,14 @@ int train_lifted(const train_options& o, std::ostream& log) {
   if (!o.init.empty()) {
     if (o.channel) throw error(error::kind::input, "init: the channel network is not fine-tuned");
     start = initial_network(o.init, o.init_member);
+    // a network keeps what it saw: a split's model starts only from that split's networks, so
+    // that no held-out row reaches it through the starting weights
+    const auto it = start->meta.find("split");
+    const std::string theirs = it == start->meta.end() ? "?" : it->second;
+    if (theirs != (o.split.empty() ? "all" : o.split))
+      throw error(error::kind::input, "init: " + o.init + " member " + std::to_string(o.init_member) +
+                                          " was trained on " + (theirs == "all" ? "all human data" : "split " + theirs) +
+                                          ", not on " + (o.split.empty() ? "all human data" : "split " + o.split));
     start_words = nlp::word_table::read(*start, "source_vocab", start->meta_int("vocab_in"));
   }
   auto vocab = start_words ? start_words->vocab : nlp::vocabulary{};

@@ -151,21 +151,24 @@ TEST(TranslateCli, ChannelWeightReranksWithAChannelNetwork) {
   EXPECT_EQ(n["lifted"]["ltl"], "F & a F b");
 }
 
-// The shipped formula-fold-0 file trains no five-place visit in any order (its held-out
-// formula): the networks read the command as patrolling, and its pattern classifier, asked
-// because the beam holds a five-place visit, puts the visit first.
+// The shipped formula-fold-0 file trains no strictly ordered visit of four places (a held-out
+// formula): its networks read this command as a plain ordered visit, and its pattern
+// classifier, asked because the beam holds a four-place strictly ordered visit, puts that first.
 TEST(TranslateCli, PatternBackoffRescoresReadingsOfUntrainedArity) {
   const std::string cmd =
-      " --split ltl_formula_9_42_fold0 --lifted --json 'you must visit a b c d h but it can be "
-      "done in any order'";
+      " --split ltl_formula_9_42_fold0 --lifted --json 'go to a but do not visit b c or d and then "
+      "go to b but do not visit c or d or revisit a and then go to c but do not visit d or revisit "
+      "a or b and then go to d but do not revisit a b or c'";
   const auto on = run_cli(cmd, false);
   const auto off = run_cli("--pattern-backoff off" + cmd, false);
   ASSERT_EQ(on.status, 0) << on.out;
   ASSERT_EQ(off.status, 0) << off.out;
   const auto n = nlohmann::json::parse(on.out), f = nlohmann::json::parse(off.out);
-  EXPECT_EQ(n["lifted"]["ltl"], "& F a & F b & F c & F d F h");
+  EXPECT_EQ(n["lifted"]["ltl"],
+            "& & U ! b a & U ! c b & U ! d c F d & U ! a U a U ! a b & U ! b U b U ! b c U ! c U c "
+            "U ! c d");
   EXPECT_EQ(n["backed_off"], true);
-  EXPECT_EQ(f["lifted"]["ltl"], "& G F a & G F b & G F c & G F d G F h");
+  EXPECT_EQ(f["lifted"]["ltl"], "& U ! b a & U ! c b & U ! d c F d");
   EXPECT_EQ(f["backed_off"], false);
   // in the networks' support nothing changes
   const auto seen = run_cli(" --split ltl_formula_9_42_fold0 --lifted --json 'go to a'", false);
