@@ -2,6 +2,7 @@
 // `lang2ltl train`: trains the lifted translator (training/, built with -DL2L_TRAINING=ON).
 // `train lifted [--split NAME]` trains and exports models/lifted_{default,NAME}.l2lw;
 // `train tiny-fixture DIR` writes the parity test's fixture.
+#include <filesystem>
 #include <iostream>
 
 #include "commands.hh"
@@ -150,6 +151,14 @@ command add_train(CLI::App& root) {
       training::write_tiny_fixture(args->fixture_dir);
       std::cout << "wrote " << args->fixture_dir << "/tiny.l2lw and logits.txt\n";
       return exit_ok;
+    }
+    // fine-tuning writes elsewhere: the file it starts from is not overwritten
+    if (!args->init.empty()) {
+      std::error_code ec;
+      if (args->out.empty())
+        throw usage_error("train lifted: --init needs --out (the file it starts from is kept)");
+      if (std::filesystem::equivalent(args->init, args->out, ec))
+        throw usage_error("train lifted: --out " + args->out + " is the --init file; write elsewhere");
     }
     training::train_options o;
     const std::string name = args->split.empty() ? "default" : args->split;
