@@ -2,7 +2,6 @@
 // `lang2ltl train`: trains the lifted translator (training/, built with -DL2L_TRAINING=ON).
 // `train lifted [--split NAME]` trains and exports models/lifted_{default,NAME}.l2lw;
 // `train tiny-fixture DIR` writes the parity test's fixture.
-#include <filesystem>
 #include <iostream>
 
 #include "commands.hh"
@@ -152,14 +151,10 @@ command add_train(CLI::App& root) {
       std::cout << "wrote " << args->fixture_dir << "/tiny.l2lw and logits.txt\n";
       return exit_ok;
     }
-    // fine-tuning writes elsewhere: the file it starts from is not overwritten
-    if (!args->init.empty()) {
-      std::error_code ec;
-      if (args->out.empty())
-        throw usage_error("train lifted: --init needs --out (the file it starts from is kept)");
-      if (std::filesystem::equivalent(args->init, args->out, ec))
-        throw usage_error("train lifted: --out " + args->out + " is the --init file; write elsewhere");
-    }
+    // fine-tuning writes elsewhere than the default file, which it may start from (the
+    // trainer refuses an output that is the starting file)
+    if (!args->init.empty() && args->out.empty())
+      throw usage_error("train lifted: --init needs --out (the file it starts from is kept)");
     training::train_options o;
     const std::string name = args->split.empty() ? "default" : args->split;
     o.data_dir = args->data.empty() ? project_home() + "/../shared/data" : args->data;

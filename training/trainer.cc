@@ -335,6 +335,8 @@ int train_lifted(const train_options& o, std::ostream& log) {
   std::optional<nlp::word_table> start_words;
   if (!o.init.empty()) {
     if (o.channel) throw error(error::kind::input, "init: the channel network is not fine-tuned");
+    if (std::error_code ec; fs::equivalent(o.init, o.out, ec))
+      throw error(error::kind::input, "init: the output " + o.out + " is the file it starts from; write elsewhere");
     start = initial_network(o.init, o.init_member);
     // a network keeps what it saw: a split's model starts only from that split's networks, so
     // that no held-out row reaches it through the starting weights
