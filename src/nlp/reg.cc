@@ -333,11 +333,14 @@ struct grounder::index {
   }
 
   /// `sim` without the vector evidence between lexically unrelated words: how well `a` can
-  /// name something `b` describes (the anchor test of `ground`).
+  /// name something `b` describes (the anchor test of `ground`). A word names a thing by its
+  /// own name, a synonym, a derivation or a more general word ("the room" for a kitchen), not
+  /// by a narrower one: a server room is a room, but "the kitchen" does not name it, so `a`'s
+  /// hypernyms do not count here (they do in `sim`, which ranks).
   double anchor_sim(const word_info& a, const word_info& b) const {
-    if (!lexically_unrelated(a, b)) return sim(a, b);
     word_info a2 = a;
-    a2.v.clear();
+    a2.hypers.clear();
+    if (lexically_unrelated(a2, b)) a2.v.clear();
     return sim(a2, b);
   }
 

@@ -81,6 +81,16 @@ TEST(Reg, RelatedButDifferentThingsAreUnknownNotGuessed) {
   EXPECT_EQ(best(o, "the stairs"), "staircase");  // a real synonym still grounds
 }
 
+TEST(Reg, ANarrowerWordDoesNotNameABroaderLandmark) {
+  if (!have_resources()) GTEST_SKIP() << "run scripts/setup-lexicon.sh";
+  // WordNet: a kitchen is a room, so "kitchen" ranks the server room first; but the server
+  // room is no kitchen, and the lab has none: unknown, not the server room.
+  grounder lab(load_map(std::string(L2L_SOURCE_DIR) + "/examples/lab.json"), shared_resources());
+  EXPECT_EQ(best(lab, "the kitchen"), "<unknown>");
+  EXPECT_EQ(best(lab, "the room with the servers"), "server room");
+  EXPECT_EQ(best(lab, "the server room"), "server room");
+}
+
 TEST(Reg, NegatedAttributesCountAgainstALandmark) {
   if (!have_resources()) GTEST_SKIP() << "run scripts/setup-lexicon.sh";
   grounder o(office(), shared_resources());
