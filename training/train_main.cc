@@ -343,6 +343,16 @@ int main(int argc, char** argv) {
       std::cerr << "wrote " << argv[2] << ": member " << k << " of " << argv[3] << "\n";
       return 0;
     }
+    if (what == "average" && (argc == 5 || argc == 6)) {
+      // average OUT A B [T] : the network (1-T)·A + T·B (T 0.5 by default) for B fine-tuned
+      // from A (model::average_networks)
+      const float t = argc == 6 ? std::stof(argv[5]) : 0.5f;
+      auto w = model::average_networks(model::load_weights(argv[3]), model::load_weights(argv[4]), t);
+      model::save_weights(w, argv[2]);
+      (void)nlp::load_lifted_translator(argv[2]);  // checks it loads
+      std::cerr << "wrote " << argv[2] << ": " << (1 - t) << " of " << argv[3] << " and " << t << " of " << argv[4] << "\n";
+      return 0;
+    }
     if (what == "open-bias" && argc >= 6) {
       // open-bias OUT IN DELTA TOKEN... : IN with DELTA added to the output bias of the named
       // program tokens (the macros a factored type-fold model never saw), macro_factors.hh

@@ -288,4 +288,39 @@ weights make_ensemble(std::vector<weights> members) {
   return out;
 }
 
+weights average_networks(const weights& a, weights b, float t) {
+  for (const weights* w : {&a, static_cast<const weights*>(&b)})
+    if (w->meta.count("ensemble") || !w->meta.count("source_vocab") || !w->meta.count("program_vocab"))
+      throw error(error::kind::model, "weights: averaging needs two single translator networks");
+  const std::string& va = a.meta.at("source_vocab");
+  const std::string& vb = b.meta.at("source_vocab");
+  const bool extends = vb.rfind(va, 0) == 0 &&  // whole lines: "go" is no prefix of "gone"
+                       (va.empty() || va.back() == '\n' || vb.size() == va.size() || vb[va.size()] == '\n');
+  if (!extends || a.meta.at("program_vocab") != b.meta.at("program_vocab"))
+    throw error(error::kind::model,
+                "weights: averaging needs the second network's vocabularies to extend the first's");
+  const auto lines = [](const std::string& v) {
+    // one word per line, the last line ended or not
+    return static_cast<std::int64_t>(std::count(v.begin(), v.end(), '\n') +
+                                     (v.empty() || v.back() == '\n' ? 0 : 1));
+  };
+  const std::int64_t words_a = lines(va), words_b = lines(vb);
+  if (a.tensors.size() != b.tensors.size())
+    throw error(error::kind::model, "weights: averaging networks of different tensors");
+  for (auto& [name, tb] : b.tensors) {
+    const auto it = a.tensors.find(name);
+    if (it == a.tensors.end()) throw error(error::kind::model, "weights: averaging: the first network has no " + name);
+    const tensor& ta = it->second;
+    // the same shape, or one row per source word in both (b's extra rows: its extra words)
+    const bool fits = ta.shape == tb.shape ||
+                      (ta.shape.size() == tb.shape.size() && ta.shape.size() >= 2 &&
+                       ta.shape[0] == words_a && tb.shape[0] == words_b &&
+                       std::equal(ta.shape.begin() + 1, ta.shape.end(), tb.shape.begin() + 1));
+    if (!fits) throw error(error::kind::model, "weights: averaging: " + name + " differs in shape");
+    for (std::size_t i = 0; i < ta.data.size(); ++i) tb.data[i] = (1 - t) * ta.data[i] + t * tb.data[i];
+  }
+  b.meta["averaged"] = std::to_string(1 - t) + " " + std::to_string(t);
+  return b;
+}
+
 }  // namespace lang2ltl::model

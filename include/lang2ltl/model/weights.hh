@@ -84,4 +84,12 @@ std::vector<weights> ensemble_members(weights&& w);
 /// an ensemble, or member 0 lacks one of those keys.
 weights make_ensemble(std::vector<weights> members);
 
+/// The network (1 - t)·a + t·b, tensor by tensor, for two points of one training run (`b`
+/// fine-tuned from `a`: weight averaging). `b` may read more source words than `a` (appended
+/// to `a`'s `source_vocab`, as fine-tuning does): their rows, past `a`'s, are `b`'s. Metadata
+/// and storage are `b`'s, with `averaged` added ("A_WEIGHT B_WEIGHT"). Throws
+/// error{kind::model} unless both are single translator networks whose vocabularies and
+/// shapes agree so.
+weights average_networks(const weights& a, weights b, float t = 0.5f);
+
 }  // namespace lang2ltl::model
