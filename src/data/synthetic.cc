@@ -10,6 +10,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string_view>
 #include <unordered_set>
@@ -551,13 +552,15 @@ const char* const k_number_words[] = {
 // ---- composition connectors ---------------------------------------------------------------
 
 // A and B: "A" and "B" stand for the parts; "G" for B's gerund form, "W" for its "without"
-// phrase, "E" for its count said without the place (of A's one place).
+// phrase, "E" for its count said without the place (of A's one place). "P": a choice between
+// places, every part the visit of one place said as the bare place ("go to a or b", F a | F b).
 struct connector {
   const char* text;
   int parts;
   char op;        // '&', '|', or 'm' (A & (B | C))
   bool b_restrictive = false;  // only when the last part is an avoidance
-  char needs = 0;              // 'G' / 'W' / 'E': the last part must have that form
+  char needs = 0;              // 'G' / 'W' / 'E': the last part must have that form; 'P'
+                               // every part is a bare place
 };
 
 const connector k_connectors[] = {
@@ -590,6 +593,11 @@ const connector k_connectors[] = {
     {"either A , B , or C", 3, '|'},
     {"A , B , or alternatively C", 3, '|'},
     {"do one of the following : A ; B ; or C", 3, '|'},
+    {"<go> A or B", 2, '|', false, 'P'},
+    {"<go> either A or B", 2, '|', false, 'P'},
+    {"<go> A or B , whichever you prefer", 2, '|', false, 'P'},
+    {"<go> A , B , or C", 3, '|', false, 'P'},
+    {"<go> either A , B , or C", 3, '|', false, 'P'},
     {"A , and either B or C", 3, 'm'},
     {"A . in addition , either B or C", 3, 'm'},
 };
@@ -1147,6 +1155,35 @@ struct synthesizer::impl {
     return e;
   }
 
+  /// A choice between `parts` places, connector `c` ('P'): "go to a or b" is F a | F b. None
+  /// when the options do not allow a visit of one place or lack the letters.
+  std::optional<lifted_example> choice_of_places(const connector& c, int parts,
+                                                 std::mt19937_64& rng) const {
+    if (!allowed(pattern::visit, 1)) return std::nullopt;
+    std::vector<std::string> pool = opts.letters;
+    if (pool.size() < static_cast<std::size_t>(parts)) return std::nullopt;
+    const auto letters = draw_letters(static_cast<std::size_t>(parts), pool, rng);
+    std::vector<std::string> toks;
+    for (const auto& piece : parse_template(c.text).kids) {
+      if (piece.k == gnode::kind::word && piece.text.size() == 1 &&
+          std::string_view("ABC").find(piece.text[0]) != std::string_view::npos)
+        toks.push_back(letters[static_cast<std::size_t>(piece.text[0] - 'A')]);
+      else
+        the_grammar().expand(piece, {}, rng, toks);
+    }
+    lifted_example e;
+    e.props = letters;
+    std::string ltl;
+    for (int i = parts - 1; i >= 0; --i) {
+      const std::string visit = lbt_of(pattern::visit, 1, {letters[static_cast<std::size_t>(i)]});
+      ltl = ltl.empty() ? visit : "| " + visit + " " + ltl;
+      e.pattern_type = std::string(ltl::pattern_name(pattern::visit)) + (e.pattern_type.empty() ? "" : "+") + e.pattern_type;
+    }
+    e.ltl = ltl;
+    e.utterance = join_tokens(toks, opts.punctuation);
+    return e;
+  }
+
   lifted_example composition(int parts, std::mt19937_64& rng) const {
     const auto& g = the_grammar();
     // Pick a connector, then patterns that fit it.
@@ -1166,6 +1203,10 @@ struct synthesizer::impl {
         }
       }
       const connector& c = *cp;
+      if (c.needs == 'P') {
+        if (auto e = choice_of_places(c, parts, rng)) return *std::move(e);
+        continue;
+      }
       std::vector<pattern> chosen;
       std::vector<pattern> candidates = patterns;
       for (int i = 0; i < parts && !candidates.empty(); ++i) {

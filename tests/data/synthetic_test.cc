@@ -74,7 +74,7 @@ TEST(synthetic, every_gold_formula_parses_and_is_its_pattern) {
   o.composition_rate = 0.3;
   const synthesizer gen(o);
   std::mt19937_64 rng(11);
-  int composed = 0;
+  int composed = 0, choices = 0;
   for (int i = 0; i < 5000; ++i) {
     const auto e = gen.sample(rng);
     const auto f = ltl::parse_lbt(e.ltl);
@@ -91,12 +91,26 @@ TEST(synthetic, every_gold_formula_parses_and_is_its_pattern) {
       EXPECT_GE(parts.size(), 2u);
       EXPECT_LE(parts.size(), 3u);
       EXPECT_TRUE(e.ltl.starts_with("& ") || e.ltl.starts_with("| ")) << e.ltl;
-      // Every part is one of the 15 patterns, and its pattern appears once.
+      // Every part is one of the 15 patterns, and its pattern appears once, except in a
+      // choice between places ("go to a or b": F a | F b), whose parts are one-place visits.
       for (const auto& t : parts) EXPECT_TRUE(ltl::pattern_from_name(t)) << t;
-      EXPECT_EQ(std::set<std::string>(parts.begin(), parts.end()).size(), parts.size());
+      const bool choice = std::all_of(parts.begin(), parts.end(),
+                                      [](const std::string& t) { return t == "visit"; });
+      if (choice) {
+        ++choices;
+        std::string want;
+        for (auto p = e.props.rbegin(); p != e.props.rend(); ++p)
+          want = want.empty() ? "F " + *p : "| F " + *p + " " + want;
+        EXPECT_EQ(e.ltl, want) << e.utterance;
+        EXPECT_EQ(e.props.size(), parts.size());
+        EXPECT_TRUE(words.contains("or")) << e.utterance;
+      } else {
+        EXPECT_EQ(std::set<std::string>(parts.begin(), parts.end()).size(), parts.size());
+      }
     }
   }
   EXPECT_GT(composed, 1000);
+  EXPECT_GT(choices, 20);
 }
 
 TEST(synthetic, an_avoidance_while_visiting_lasts_until_the_visit) {

@@ -59,16 +59,16 @@ TEST(LiftedTranslator, AlternativesAreOtherFormulasBestFirst) {
 // visit: the beam lost the conjunction early); clause by clause it keeps the second, and the
 // sentence model puts that reading within the default margin of its best.
 TEST(LiftedTranslator, ADroppedClauseIsReadClauseByClause) {
-  const std::string cmd =
-      "go to a , then b , and once you have visited a , never go to b after that";
+  // (the shipped default model drops the second clause when it reads the sentence whole)
+  const std::string cmd = "go to a then b , and whenever you visit a , go to b right after";
   const auto whole = shipped().translate(cmd, {.clause_margin = 0});
   ASSERT_EQ(whole.ltl, pattern("sequenced_visit", {"a", "b"}));
   EXPECT_TRUE(whole.clauses.empty());
   const auto t = shipped().translate(cmd);
   EXPECT_EQ(t.ltl, "& " + pattern("sequenced_visit", {"a", "b"}) + " " +
-                       pattern("future_avoidance", {"a", "b"}));
+                       pattern("prompt_reaction", {"a", "b"}));
   EXPECT_EQ(t.clauses, (std::vector<std::string>{
-                           "go to a , then b", "once you have visited a , never go to b after that"}));
+                           "go to a then b", "whenever you visit a , go to b right after"}));
   EXPECT_EQ(t.sentence_ltl, whole.ltl);
   EXPECT_GT(t.sentence_margin, 0.f);
   EXPECT_LE(t.sentence_margin, decode_options{}.clause_margin);

@@ -229,8 +229,8 @@ TEST(Pipeline, AnotherReadingCloseToTheBestIsReportedWithItsReadBack) {
 // in a warning, and both in the JSON answer.
 TEST(Pipeline, AClauseByClauseReadingIsReadBackAsAWarning) {
   const std::string command =
-      "go to the kitchen counter, then the bookshelf, and once you have visited the kitchen "
-      "counter, never go to the bookshelf after that";
+      "go to the kitchen counter then the bookshelf, and whenever you visit the kitchen "
+      "counter, go to the bookshelf right after";
   const auto t = pl::pipeline(shipped()).translate(command, &house());
   ASSERT_TRUE(t.grounded());
   ASSERT_EQ(t.lifted.clauses.size(), 2u);
