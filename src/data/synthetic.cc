@@ -1173,13 +1173,12 @@ struct synthesizer::impl {
     }
     lifted_example e;
     e.props = letters;
-    std::string ltl;
+    const std::string visit_name(ltl::pattern_name(pattern::visit));
     for (int i = parts - 1; i >= 0; --i) {
       const std::string visit = lbt_of(pattern::visit, 1, {letters[static_cast<std::size_t>(i)]});
-      ltl = ltl.empty() ? visit : "| " + visit + " " + ltl;
-      e.pattern_type = std::string(ltl::pattern_name(pattern::visit)) + (e.pattern_type.empty() ? "" : "+") + e.pattern_type;
+      e.ltl = e.ltl.empty() ? visit : "| " + visit + " " + e.ltl;
+      e.pattern_type = e.pattern_type.empty() ? visit_name : visit_name + "+" + e.pattern_type;
     }
-    e.ltl = ltl;
     e.utterance = join_tokens(toks, opts.punctuation);
     return e;
   }
