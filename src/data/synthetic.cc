@@ -1155,6 +1155,25 @@ struct synthesizer::impl {
     return e;
   }
 
+  /// The text of connector `c` with its parts' bodies in place: A is bodies[0], C bodies[2],
+  /// B (or its G / W / E form) bodies[1].
+  std::vector<std::string> connect(const connector& c,
+                                   const std::vector<std::vector<std::string>>& bodies,
+                                   std::mt19937_64& rng) const {
+    std::vector<std::string> toks;
+    for (const auto& piece : parse_template(c.text).kids) {
+      if (piece.k == gnode::kind::word && piece.text.size() == 1 &&
+          std::string_view("ABCGWE").find(piece.text[0]) != std::string_view::npos) {
+        const char which = piece.text[0];
+        const std::size_t idx = which == 'A' ? 0 : which == 'C' ? 2 : 1;
+        toks.insert(toks.end(), bodies[idx].begin(), bodies[idx].end());
+      } else {
+        the_grammar().expand(piece, {}, rng, toks);
+      }
+    }
+    return toks;
+  }
+
   /// A choice between `parts` places, connector `c` ('P'): "go to a or b" is F a | F b. None
   /// when the options do not allow a visit of one place or lack the letters.
   std::optional<lifted_example> choice_of_places(const connector& c, int parts,
@@ -1163,14 +1182,9 @@ struct synthesizer::impl {
     std::vector<std::string> pool = opts.letters;
     if (pool.size() < static_cast<std::size_t>(parts)) return std::nullopt;
     const auto letters = draw_letters(static_cast<std::size_t>(parts), pool, rng);
-    std::vector<std::string> toks;
-    for (const auto& piece : parse_template(c.text).kids) {
-      if (piece.k == gnode::kind::word && piece.text.size() == 1 &&
-          std::string_view("ABC").find(piece.text[0]) != std::string_view::npos)
-        toks.push_back(letters[static_cast<std::size_t>(piece.text[0] - 'A')]);
-      else
-        the_grammar().expand(piece, {}, rng, toks);
-    }
+    std::vector<std::vector<std::string>> bodies;
+    for (const auto& l : letters) bodies.push_back({l});
+    const auto toks = connect(c, bodies, rng);
     lifted_example e;
     e.props = letters;
     const std::string visit_name(ltl::pattern_name(pattern::visit));
@@ -1303,19 +1317,7 @@ struct synthesizer::impl {
           if (std::find(props.begin(), props.end(), q) == props.end()) props.push_back(q);
       }
       if (failed) continue;
-      // Assemble the text.
-      std::vector<std::string> toks;
-      const gnode conn = parse_template(c.text);
-      for (const auto& piece : conn.kids) {
-        if (piece.k == gnode::kind::word && piece.text.size() == 1 &&
-            std::string_view("ABCGWE").find(piece.text[0]) != std::string_view::npos) {
-          const char which = piece.text[0];
-          const std::size_t idx = which == 'A' ? 0 : which == 'C' ? 2 : 1;
-          toks.insert(toks.end(), bodies[idx].begin(), bodies[idx].end());
-        } else {
-          g.expand(piece, {}, rng, toks);
-        }
-      }
+      std::vector<std::string> toks = connect(c, bodies, rng);
       if (opts.fillers && chance(rng, 0.15)) {
         std::vector<std::string> pre;
         g.expand(parse_template(k_openers[pick(rng, std::size(k_openers))]), {}, rng, pre);
