@@ -43,6 +43,7 @@ struct data_args {
   std::string only_types;
   std::string letters;
   double compositions = 0;
+  double choice_parts = 0;
   int max_props = 5;
   int max_count = 12;
   bool punct = false;
@@ -209,6 +210,7 @@ int run_split(const data_args& a) {
 data::synth_options synth_options_of(const data_args& a) {
   data::synth_options o;
   o.composition_rate = a.compositions;
+  o.choice_parts = a.choice_parts;
   o.max_props = a.max_props;
   o.max_count = a.max_count;
   o.punctuation = a.punct;
@@ -239,6 +241,9 @@ data::synth_options synth_options_of(const data_args& a) {
 int run_synth(const data_args& a) {
   if (a.compositions < 0 || a.compositions > 1) {
     throw usage_error("data synth: --compositions must lie in [0, 1]");
+  }
+  if (a.choice_parts < 0 || a.choice_parts > 1) {
+    throw usage_error("data synth: --choice-parts must lie in [0, 1]");
   }
   data::synthesizer gen(synth_options_of(a));
   const auto rows = gen.generate(a.n, a.seed);
@@ -396,6 +401,10 @@ command add_data(CLI::App& root) {
   synth->add_option("--only-types", a->only_types, "comma-separated pattern types to keep");
   synth->add_option("--compositions", a->compositions,
                     "share of commands composed of 2-3 patterns, 0..1 (default 0)");
+  synth->add_option("--choice-parts", a->choice_parts,
+                    "chance that a visit of several places inside a composition is said as a "
+                    "choice (\"go to a or b and never go to c\"); also draws sequences with a "
+                    "choice for a step, 0..1 (default 0)");
   synth->add_option("--max-props", a->max_props, "most propositions of list patterns (default 5)");
   synth->add_option("--max-count", a->max_count,
                     "largest visit count of restricted avoidances (default 12)");

@@ -23,7 +23,8 @@ struct train_args {
   int threads = 1, epochs = 8, batch = 64, compositions = 1000, repeat = 2;
   int synthetic = 10000, min_type = 120, validation = 0;
   float short_parts = 0, shared_places = 0, either = 0, open_bias = 0,
-        reused_places = static_cast<float>(data::synth_options{}.reused_places);
+        reused_places = static_cast<float>(data::synth_options{}.reused_places),
+        choice_parts = 0;
   std::string vectors, init;
   std::vector<std::string> validation_types, extra;
   int init_member = 0;
@@ -76,6 +77,11 @@ command add_train(CLI::App& root) {
                      "chance that a later part of a grammar composition names only earlier places "
                      "(\"go to a then b , and once you have visited a , never go to b after that\")")
       ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
+  lifted->add_option("--choice-parts", args->choice_parts,
+                     "chance that a visit of several places inside a grammar composition is said "
+                     "as a choice (\"go to a or b , but never c\"), and the weight of sequences "
+                     "with a choice for a step (the default model's last fine-tuning: 0.6)")
       ->check(CLI::Range(0.0, 1.0));
   lifted->add_flag("--clause-lists", args->clause_lists,
                    "also vary the number of places of rows that name one place per clause (\"go to "
@@ -179,6 +185,7 @@ command add_train(CLI::App& root) {
     o.shared_places = args->shared_places;
     o.either = args->either;
     o.synthetic_reused_places = args->reused_places;
+    o.synthetic_choice_parts = args->choice_parts;
     o.clause_lists = args->clause_lists;
     o.period_lists = args->period_lists;
     o.postposed_clauses = args->postposed_clauses;

@@ -57,6 +57,8 @@ struct train_options {
   float synthetic_composition_rate = 0.25f;  ///< share of those that are compositions
   /// chance a later composition part names only earlier places (data::synth_options)
   float synthetic_reused_places = static_cast<float>(data::synth_options{}.reused_places);
+  /// choices as parts of grammar compositions and sequences (data::synth_options::choice_parts)
+  float synthetic_choice_parts = 0.0f;
   int min_type_examples = 120;   ///< upsample rare pattern types to this many examples per epoch
   /// Distinct human training sentences held out as a validation set (scored after every epoch,
   /// equivalence verdicts; never trained on). 0: none.

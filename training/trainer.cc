@@ -324,6 +324,7 @@ int train_lifted(const train_options& o, std::ostream& log) {
   co.synthetic = o.synthetic;
   co.synthetic_composition_rate = o.synthetic_composition_rate;
   co.synthetic_reused_places = o.synthetic_reused_places;
+  co.synthetic_choice_parts = o.synthetic_choice_parts;
   co.min_type_examples = o.min_type_examples;
   co.validation = o.validation;
   co.validation_types = o.validation_types;
@@ -473,6 +474,8 @@ int train_lifted(const train_options& o, std::ostream& log) {
   meta["synthetic"] = std::to_string(o.synthetic);
   if (o.synthetic_reused_places != train_options{}.synthetic_reused_places)
     meta["synthetic_reused_places"] = std::to_string(o.synthetic_reused_places);
+  if (o.synthetic_choice_parts > 0)
+    meta["synthetic_choice_parts"] = std::to_string(o.synthetic_choice_parts);
   meta["min_type_examples"] = std::to_string(o.min_type_examples);
   meta["validation"] = std::to_string(corp.validation.size());
   return meta;

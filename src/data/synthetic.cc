@@ -418,6 +418,8 @@ const std::vector<pattern_forms>& pattern_table() {
       {pattern::exact_restricted_avoidance,
        {
            {tag::imp, 1, any, "<cv> $1 (exactly|precisely) @times"},
+           {tag::imp, 1, any, "<cv> $1 @times"},
+           {tag::decl, 1, any, "you <must> <cv> $1 @times"},
            {tag::ell, 1, any, "(exactly|precisely) @times"},
            {tag::imp, 1, any, "<cv> $1 @times , (no more , no less|no more and no fewer|not "
                               "more and not less|neither more nor less|no more and no less)"},
@@ -554,13 +556,16 @@ const char* const k_number_words[] = {
 // A and B: "A" and "B" stand for the parts; "G" for B's gerund form, "W" for its "without"
 // phrase, "E" for its count said without the place (of A's one place). "P": a choice between
 // places, every part the visit of one place said as the bare place ("go to a or b", F a | F b).
+// "S": a sequence of three places, one step of it a choice between two: op 's' chooses first
+// ("go to either a or b , then go to c", F & | a b F c), op 't' last (F & a F | b c); drawn only
+// with synth_options::choice_parts.
 struct connector {
   const char* text;
   int parts;
-  char op;        // '&', '|', or 'm' (A & (B | C))
+  char op;        // '&', '|', 'm' (A & (B | C)), or 's' / 't' (sequences with a choice)
   bool b_restrictive = false;  // only when the last part is an avoidance
   char needs = 0;              // 'G' / 'W' / 'E': the last part must have that form; 'P'
-                               // every part is a bare place
+                               // every part is a bare place; 'S' as 'P', a sequence
 };
 
 const connector k_connectors[] = {
@@ -598,6 +603,11 @@ const connector k_connectors[] = {
     {"<go> A or B , whichever you prefer", 2, '|', false, 'P'},
     {"<go> A , B , or C", 3, '|', false, 'P'},
     {"<go> either A , B , or C", 3, '|', false, 'P'},
+    {"<go> either A or B , then <go> C", 3, 's', false, 'S'},
+    {"<go> A or B first , and then <go> C", 3, 's', false, 'S'},
+    {"after you visit A or B , <go> C", 3, 's', false, 'S'},
+    {"<go> A , then <go> either B or C", 3, 't', false, 'S'},
+    {"<go> A first , and then <go> B or C", 3, 't', false, 'S'},
     {"A , and either B or C", 3, 'm'},
     {"A . in addition , either B or C", 3, 'm'},
 };
@@ -1174,11 +1184,14 @@ struct synthesizer::impl {
     return toks;
   }
 
-  /// A choice between `parts` places, connector `c` ('P'): "go to a or b" is F a | F b. None
-  /// when the options do not allow a visit of one place or lack the letters.
+  /// A choice between `parts` places, connector `c` ('P'): "go to a or b" is F a | F b; or a
+  /// sequence of three places with a choice for a step ('S'): "go to either a or b , then go
+  /// to c" is F & | a b F c. None when the options do not allow a visit of one place (nor,
+  /// for a sequence, a sequenced visit of two) or lack the letters.
   std::optional<lifted_example> choice_of_places(const connector& c, int parts,
                                                  std::mt19937_64& rng) const {
     if (!allowed(pattern::visit, 1)) return std::nullopt;
+    if (c.needs == 'S' && !allowed(pattern::sequenced_visit, 2)) return std::nullopt;
     std::vector<std::string> pool = opts.letters;
     if (pool.size() < static_cast<std::size_t>(parts)) return std::nullopt;
     const auto letters = draw_letters(static_cast<std::size_t>(parts), pool, rng);
@@ -1188,6 +1201,14 @@ struct synthesizer::impl {
     lifted_example e;
     e.props = letters;
     const std::string visit_name(ltl::pattern_name(pattern::visit));
+    if (c.needs == 'S') {
+      const auto& l = letters;
+      e.ltl = c.op == 's' ? "F & | " + l[0] + " " + l[1] + " F " + l[2]
+                          : "F & " + l[0] + " F | " + l[1] + " " + l[2];
+      e.pattern_type = std::string(ltl::pattern_name(pattern::sequenced_visit)) + "+" + visit_name;
+      e.utterance = join_tokens(toks, opts.punctuation);
+      return e;
+    }
     for (int i = parts - 1; i >= 0; --i) {
       const std::string visit = lbt_of(pattern::visit, 1, {letters[static_cast<std::size_t>(i)]});
       e.ltl = e.ltl.empty() ? visit : "| " + visit + " " + e.ltl;
@@ -1202,6 +1223,7 @@ struct synthesizer::impl {
     // Pick a connector, then patterns that fit it.
     std::vector<const connector*> conns;
     for (const auto& c : k_connectors) {
+      if (c.needs == 'S' && opts.choice_parts <= 0) continue;  // commands of earlier versions
       if (c.parts == parts) conns.push_back(&c);
     }
     int conn_total = 0;
@@ -1216,7 +1238,7 @@ struct synthesizer::impl {
         }
       }
       const connector& c = *cp;
-      if (c.needs == 'P') {
+      if (c.needs == 'P' || c.needs == 'S') {
         if (auto e = choice_of_places(c, parts, rng)) return *std::move(e);
         continue;
       }
@@ -1265,14 +1287,20 @@ struct synthesizer::impl {
       bool failed = false;
       for (int i = 0; i < parts; ++i) {
         const pattern p = chosen[static_cast<std::size_t>(i)];
-        const int n = draw_part_n(p, rng);
+        const bool last = i + 1 == parts;
+        // a visit said as a choice between two or three places ("go to a or b , but never go
+        // to c"), in a conjunction of parts said in the imperative
+        const bool as_choice = p == pattern::visit && c.op == '&' && c.needs != 'E' &&
+                               !(last && c.needs) &&
+                               !avoids_while && opts.choice_parts > 0 &&
+                               allowed(pattern::visit, 1) && chance(rng, opts.choice_parts);
+        const int n = as_choice ? (chance(rng, 0.75) ? 2 : 3) : draw_part_n(p, rng);
         const std::size_t k = is_counted(p) ? 1 : static_cast<std::size_t>(n);
         if (n < 0 || pool.size() < k) {
           failed = true;
           break;
         }
         auto letters = draw_letters(k, pool, rng);
-        const bool last = i + 1 == parts;
         // a later part may be about a place an earlier part names ("go to a , and whenever
         // you visit a , go to b right after"), or only about such places ("go to a then b ,
         // and once you have visited a , never go to b after that")
@@ -1293,6 +1321,22 @@ struct synthesizer::impl {
             break;
           }
           letters = part_letters.front();
+        }
+        if (as_choice) {
+          std::vector<const connector*> forms;
+          for (const auto& f : k_connectors)
+            if (f.needs == 'P' && f.parts == static_cast<int>(k)) forms.push_back(&f);
+          std::vector<std::vector<std::string>> places;
+          for (const auto& l : letters) places.push_back({l});
+          bodies.push_back(connect(*forms[pick(rng, forms.size())], places, rng));
+          part_letters.push_back(letters);
+          std::string f = "F " + letters.back();
+          for (std::size_t j = letters.size() - 1; j-- > 0;) f = "| F " + letters[j] + " " + f;
+          formulas.push_back(f);
+          type_names.emplace_back(ltl::pattern_name(p));
+          for (const auto& q : letters)
+            if (std::find(props.begin(), props.end(), q) == props.end()) props.push_back(q);
+          continue;
         }
         tag want_tag = tag::imp;
         rendered r;
@@ -1332,12 +1376,22 @@ struct synthesizer::impl {
       e.utterance = join_tokens(toks, opts.punctuation);
       const std::string op(1, c.op == '|' ? '|' : '&');
       if (until_reading) {
-        // one goal, one avoided place: the past avoidance !b U a (a longer list would make
-        // the reading of "while" less clear still)
-        if (part_letters[0].size() != 1 || part_letters[1].size() != 1) continue;
-        e.props = {part_letters[1][0], part_letters[0][0]};
-        e.ltl = lbt_of(pattern::past_avoidance, 2, e.props);
-        e.pattern_type = std::string(ltl::pattern_name(pattern::past_avoidance));
+        // one goal: the past avoidance !b U a of each avoided place ("go to a while avoiding
+        // b and c" is & U ! b a U ! c a), as many as the avoidance names (at most three)
+        const auto& avoided = part_letters[1];
+        if (part_letters[0].size() != 1 || avoided.empty() || avoided.size() > 3) continue;
+        const std::string& goal = part_letters[0][0];
+        const std::string name(ltl::pattern_name(pattern::past_avoidance));
+        e.props.clear();
+        e.ltl.clear();
+        e.pattern_type.clear();
+        for (std::size_t j = avoided.size(); j-- > 0;) {
+          const std::string one = lbt_of(pattern::past_avoidance, 2, {avoided[j], goal});
+          e.ltl = e.ltl.empty() ? one : "& " + one + " " + e.ltl;
+          e.pattern_type = e.pattern_type.empty() ? name : name + "+" + e.pattern_type;
+        }
+        e.props = avoided;
+        e.props.push_back(goal);
       } else if (parts == 2) {
         e.ltl = op + " " + formulas[0] + " " + formulas[1];
       } else if (c.op == 'm') {
@@ -1372,6 +1426,8 @@ synthesizer::synthesizer(synth_options options) : impl_(std::make_unique<impl>()
     throw std::invalid_argument("synthetic: reused_places must lie in [0, 1]");
   if (!(o.postposed_clauses >= 0 && o.postposed_clauses <= 1))
     throw std::invalid_argument("synthetic: postposed_clauses must lie in [0, 1]");
+  if (!(o.choice_parts >= 0 && o.choice_parts <= 1))
+    throw std::invalid_argument("synthetic: choice_parts must lie in [0, 1]");
   if (o.max_parts < 2 || o.max_parts > 3) o.max_parts = std::clamp(o.max_parts, 2, 3);
   for (const auto& [type, n] : o.exclude_pattern_n) {
     const auto p = ltl::pattern_from_name(type);

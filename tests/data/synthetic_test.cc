@@ -104,7 +104,9 @@ TEST(synthetic, every_gold_formula_parses_and_is_its_pattern) {
         EXPECT_EQ(e.ltl, want) << e.utterance;
         EXPECT_EQ(e.props.size(), parts.size());
         EXPECT_TRUE(words.contains("or")) << e.utterance;
-      } else {
+      } else if (!std::all_of(parts.begin(), parts.end(), [](const std::string& t) {
+                   return t == "past_avoidance";  // (a visit avoiding several places)
+                 })) {
         EXPECT_EQ(std::set<std::string>(parts.begin(), parts.end()).size(), parts.size());
       }
     }
@@ -122,7 +124,7 @@ TEST(synthetic, an_avoidance_while_visiting_lasts_until_the_visit) {
   o.max_parts = 2;
   const synthesizer gen(o);
   std::mt19937_64 rng(21);
-  int until_read = 0;
+  int until_read = 0, until_read_list = 0;
   for (int i = 0; i < 20000; ++i) {
     const auto e = gen.sample(rng);  // every draw is a composition
     const auto parts = pattern_labels(e.pattern_type);
@@ -132,16 +134,33 @@ TEST(synthetic, an_avoidance_while_visiting_lasts_until_the_visit) {
                   e.utterance.find(" without ") != std::string::npos)
           << e.utterance;
       EXPECT_EQ(e.ltl, expected_lbt(e)) << e.utterance;
+    } else if (parts.size() >= 2 && std::all_of(parts.begin(), parts.end(), [](const auto& t) {
+                 return t == "past_avoidance";
+               })) {
+      // "go to a while avoiding b and c": & U ! b a U ! c a, the goal last among the props
+      ++until_read_list;
+      ASSERT_EQ(e.props.size(), parts.size() + 1) << e.utterance;
+      const std::string& goal = e.props.back();
+      std::string want;
+      for (std::size_t j = parts.size(); j-- > 0;) {
+        const auto one = "U ! " + e.props[j] + " " + goal;
+        want = want.empty() ? one : "& " + one + " " + want;
+      }
+      EXPECT_EQ(e.ltl, want) << e.utterance;
     } else if (parts.size() == 2 && parts[0] == "visit" && parts[1] == "global_avoidance") {
       EXPECT_EQ(e.utterance.find(" while avoiding "), std::string::npos) << e.utterance;
       EXPECT_EQ(e.utterance.find(" without ever going to "), std::string::npos) << e.utterance;
     }
   }
   EXPECT_GT(until_read, 50);
+  EXPECT_GT(until_read_list, 20);
   // Where past avoidance may not be produced, neither may its composed form.
   o.exclude_types = {"past_avoidance"};
   const synthesizer held(o);
-  for (int i = 0; i < 5000; ++i) ASSERT_NE(held.sample(rng).pattern_type, "past_avoidance");
+  for (int i = 0; i < 5000; ++i) {
+    const auto parts = pattern_labels(held.sample(rng).pattern_type);
+    ASSERT_TRUE(std::find(parts.begin(), parts.end(), "past_avoidance") == parts.end());
+  }
 }
 
 /// The two operands of an LBT "& X Y" (or "| X Y"), split by arity.
@@ -252,6 +271,80 @@ TEST(synthetic, the_share_of_later_parts_naming_only_earlier_places_is_an_option
   EXPECT_GT(many, 3 * some);
   synth_options bad;
   bad.reused_places = 1.5;
+  EXPECT_THROW(synthesizer{bad}, std::invalid_argument);
+}
+
+TEST(synthetic, choices_can_be_parts_of_larger_commands) {
+  // synth_options::choice_parts: a visit of several places inside a conjunction said as a
+  // choice ("go to a or b and never go to c": & | F a F b G ! c), and sequences with a choice
+  // for a step ("go to either a or b then go to c": F & | a b F c); none at 0.
+  const auto words = [](const std::string& s) {
+    std::vector<std::string> w;
+    std::istringstream in(s);
+    for (std::string x; in >> x;) w.push_back(x);
+    return w;
+  };
+  // "x or y" (two places) or "x y or z" (three) in the words, as the choice formula says
+  const auto says_choice = [&](const std::vector<std::string>& w,
+                               const std::vector<std::string>& places) {
+    const std::size_t before = places.size() - 1;  // the places said before "or"
+    for (std::size_t i = before; i + 1 < w.size(); ++i) {
+      if (w[i] != "or" || w[i + 1] != places.back()) continue;
+      if (std::equal(places.begin(), places.end() - 1, w.begin() + static_cast<long>(i - before)))
+        return true;
+    }
+    return false;
+  };
+  const auto draw = [](double chance, int parts) {
+    synth_options o;
+    o.composition_rate = 1.0;
+    o.max_parts = parts;
+    o.choice_parts = chance;
+    return synthesizer(o).generate(6000, 5);
+  };
+  int choice_parts = 0;
+  for (const auto& e : draw(1.0, 2)) {
+    if (!e.ltl.starts_with("& ")) continue;
+    const auto [x, y] = lbt_operands(e.ltl);
+    for (const auto& part : {x, y}) {
+      if (!part.starts_with("| F ")) continue;
+      ++choice_parts;
+      const auto places = atoms_of(part);
+      std::vector<std::string> in_order;  // the letters as the formula names them
+      for (const auto& t : words(part))
+        if (t.size() == 1 && std::islower(static_cast<unsigned char>(t[0]))) in_order.push_back(t);
+      std::string want = "F " + in_order.back();
+      for (std::size_t j = in_order.size() - 1; j-- > 0;) want = "| F " + in_order[j] + " " + want;
+      EXPECT_EQ(part, want) << e.utterance;
+      EXPECT_EQ(places.size(), in_order.size()) << e.ltl;
+      EXPECT_TRUE(says_choice(words(e.utterance), in_order)) << e.utterance << " : " << e.ltl;
+    }
+  }
+  EXPECT_GT(choice_parts, 200);
+  int sequences = 0;
+  for (const auto& e : draw(1.0, 3)) {
+    // (a conjunction of a sequenced visit and a visit has the same label, and an & on top)
+    if (e.pattern_type != "sequenced_visit+visit" || !e.ltl.starts_with("F ")) continue;
+    ++sequences;
+    ASSERT_EQ(e.props.size(), 3u) << e.utterance;
+    const auto& p = e.props;
+    const std::string first = "F & | " + p[0] + " " + p[1] + " F " + p[2];
+    const std::string last = "F & " + p[0] + " F | " + p[1] + " " + p[2];
+    EXPECT_TRUE(e.ltl == first || e.ltl == last) << e.ltl;
+    const auto w = words(e.utterance);
+    EXPECT_TRUE(e.ltl == first ? says_choice(w, {p[0], p[1]}) : says_choice(w, {p[1], p[2]}))
+        << e.utterance << " : " << e.ltl;
+  }
+  EXPECT_GT(sequences, 50);
+  for (const auto& e : draw(0.0, 3)) {
+    EXPECT_FALSE(e.pattern_type == "sequenced_visit+visit" && e.ltl.starts_with("F ")) << e.ltl;
+    if (e.ltl.starts_with("& ")) {
+      const auto [x, y] = lbt_operands(e.ltl);
+      EXPECT_FALSE(x.starts_with("| F ")) << e.utterance << " : " << e.ltl;
+    }
+  }
+  synth_options bad;
+  bad.choice_parts = -0.5;
   EXPECT_THROW(synthesizer{bad}, std::invalid_argument);
 }
 
