@@ -183,6 +183,10 @@ class renderer {
       case op::F:
         if (f[0].is_boolean())
           return "eventually " + clause(f[0]);
+        // a step of a sequence: F (b & F g), b a state ("be at A or at B, then ...")
+        if (f[0].is(op::And) && f[0].children().size() == 2 && f[0][0].is_boolean() &&
+            f[0][1].is(op::F))
+          return "eventually " + clause(f[0][0]) + ", and after that " + clause(f[0][1]);
         return (f[0].is(op::G) ? "from some point on, " : "at some point, ") + clause(f[0]);
       case op::G:
         if (f[0].is(op::Not) && f[0][0].is_ap())

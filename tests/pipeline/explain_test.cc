@@ -227,6 +227,9 @@ TEST(Explain, CompositionalRendering) {
        "make sure that you are at desk A exactly when (eventually be at the kitchen counter) "
        "holds"},
       {"F a & X b", "visit desk A, and at the next step be at the kitchen counter"},
+      {"F((a | b) & F c)",
+       "eventually be either at desk A or at the kitchen counter, and after that eventually be "
+       "at the bookshelf"},
       {"(a -> F b) & (b -> F c)",
        "(if you are at desk A, then eventually be at the kitchen counter), and (if you are at "
        "the kitchen counter, then eventually be at the bookshelf)"},
