@@ -55,20 +55,39 @@ TEST(LiftedTranslator, AlternativesAreOtherFormulasBestFirst) {
   EXPECT_TRUE(shipped().translate("go to a then b", {.beam = 1}).alternatives.empty());
 }
 
-// The shipped default reads this sentence whole as its first clause alone (a sequenced
-// visit: the beam lost the conjunction early); clause by clause it keeps the second, and the
+// Sentences of a sequence and a reaction to it whose reading whole may lose a clause. Which of
+// them the shipped default loses depends on its training draw, so the test takes the first it
+// does lose; a default model that reads every one whole needs a new candidate here.
+struct clause_candidate {
+  std::string command, first_clause, second_clause, reaction;
+};
+const clause_candidate clause_candidates[] = {
+    {"go to a then b , and every time you reach a , go to b at the next step", "go to a then b",
+     "every time you reach a , go to b at the next step", "prompt_reaction"},
+    {"go to a then b , and whenever you visit a , go to b right after", "go to a then b",
+     "whenever you visit a , go to b right after", "prompt_reaction"},
+};
+
+// A sentence read whole without its second clause: clause by clause it keeps it, and the
 // sentence model puts that reading within the default margin of its best.
 TEST(LiftedTranslator, ADroppedClauseIsReadClauseByClause) {
-  // (the shipped default model drops the second clause when it reads the sentence whole)
-  const std::string cmd = "go to a then b , and whenever you visit a , go to b right after";
+  const clause_candidate* picked = nullptr;
+  for (const auto& c : clause_candidates) {
+    if (!shipped().translate(c.command).clauses.empty()) {
+      picked = &c;
+      break;
+    }
+  }
+  ASSERT_NE(picked, nullptr) << "the shipped default reads every candidate whole: add one it "
+                                "reads clause by clause";
+  const std::string& cmd = picked->command;
   const auto whole = shipped().translate(cmd, {.clause_margin = 0});
-  ASSERT_EQ(whole.ltl, pattern("sequenced_visit", {"a", "b"}));
   EXPECT_TRUE(whole.clauses.empty());
   const auto t = shipped().translate(cmd);
   EXPECT_EQ(t.ltl, "& " + pattern("sequenced_visit", {"a", "b"}) + " " +
-                       pattern("prompt_reaction", {"a", "b"}));
-  EXPECT_EQ(t.clauses, (std::vector<std::string>{
-                           "go to a then b", "whenever you visit a , go to b right after"}));
+                       pattern(picked->reaction, {"a", "b"}));
+  EXPECT_NE(whole.ltl, t.ltl);
+  EXPECT_EQ(t.clauses, (std::vector<std::string>{picked->first_clause, picked->second_clause}));
   EXPECT_EQ(t.sentence_ltl, whole.ltl);
   EXPECT_GT(t.sentence_margin, 0.f);
   EXPECT_LE(t.sentence_margin, decode_options{}.clause_margin);
@@ -79,10 +98,11 @@ TEST(LiftedTranslator, ADroppedClauseIsReadClauseByClause) {
   EXPECT_EQ(shipped().translate(cmd, {.clause_margin = t.sentence_margin / 2}).ltl, whole.ltl);
 }
 
-// Clause by clause, b is the right clause's @0 but the sentence's @1.
+// Clause by clause, b is the right clause's @0 but the sentence's @1 (the parts around
+// "moreover" are always read one by one, whatever the sentence model reads).
 TEST(LiftedTranslator, ClauseProgramsAreRenumbered) {
   const auto t = shipped().translate(
-      "go to a , then b , and once you have been to b , never visit a again");
+      "go to a , then b . moreover , once you have been to b , never visit a again");
   ASSERT_EQ(t.clauses.size(), 2u);
   EXPECT_EQ(t.program, (std::vector<std::string>{"&", "sequenced_visit", "@0", "@1", ";",
                                                  "future_avoidance", "@1", "@0"}));

@@ -227,10 +227,23 @@ TEST(Pipeline, AnotherReadingCloseToTheBestIsReportedWithItsReadBack) {
 
 // A command read clause by clause says so: the clauses, the sentence's own reading read back
 // in a warning, and both in the JSON answer.
+// (which of the candidates the shipped default reads clause by clause depends on its training
+// draw: the test takes the first it does; add one when it reads them all whole)
 TEST(Pipeline, AClauseByClauseReadingIsReadBackAsAWarning) {
-  const std::string command =
+  const std::string candidates[] = {
+      "go to the kitchen counter then the bookshelf, and every time you reach the kitchen "
+      "counter, go to the bookshelf at the next step",
       "go to the kitchen counter then the bookshelf, and whenever you visit the kitchen "
-      "counter, go to the bookshelf right after";
+      "counter, go to the bookshelf right after",
+  };
+  std::string command;
+  for (const auto& c : candidates) {
+    if (!pl::pipeline(shipped()).translate(c, &house()).lifted.clauses.empty()) {
+      command = c;
+      break;
+    }
+  }
+  ASSERT_FALSE(command.empty()) << "the shipped default reads every candidate whole";
   const auto t = pl::pipeline(shipped()).translate(command, &house());
   ASSERT_TRUE(t.grounded());
   ASSERT_EQ(t.lifted.clauses.size(), 2u);
