@@ -242,6 +242,13 @@ const std::vector<pattern_forms>& pattern_table() {
            {tag::imp, 2, 2, "<go> $1 (and|,) (later|afterwards|some time after that|"
                             "after that) <go> $2"},
            {tag::imp, 2, 2, "<go> $2 (at some point)? after (<going>|you have <gone>) $1"},
+           // a place to pass on the way: "go to a via b" visits b, then a
+           {tag::imp, 2, 2, "<go> $2 (through|via|by way of) $1"},
+           {tag::imp, 2, 2, "<go> $2 , (passing|going) through $1 (first|on the way|along the "
+                            "way)?"},
+           {tag::imp, 2, 2, "(pass|go) through $1 on (the|your) way to $2"},
+           {tag::imp, 2, 2, "<go> $2 , but (go|pass) through $1 first"},
+           {tag::imp, 2, 2, "<go> $2 after passing (through)? $1"},
            {tag::decl, 2, any, "@chain:sv_first_you:sv_mid:sv_last"},
            {tag::decl, 2, any, "(your route|the route|your plan) (is|should be) @andp , "
                                "<inorder>"},
@@ -292,6 +299,7 @@ const std::vector<pattern_forms>& pattern_table() {
                               "through) @and [<forever>]"},
            {tag::imp, 1, any, "(patrol|keep patrolling|circle through|loop through) @and "
                               "[<forever>]"},
+           {tag::imp, 1, any, "(always eventually|infinitely often) (visit|go to|reach) @and"},
            {tag::imp, 1, any, "(visit|go to) @and (infinitely often|again and again|over and "
                               "over|forever|endlessly|an infinite number of times|repeatedly , "
                               "forever)"},
