@@ -242,11 +242,12 @@ const std::vector<pattern_forms>& pattern_table() {
            {tag::imp, 2, 2, "<go> $1 (and|,) (later|afterwards|some time after that|"
                             "after that) <go> $2"},
            {tag::imp, 2, 2, "<go> $2 (at some point)? after (<going>|you have <gone>) $1"},
-           // a place to pass on the way: "go to a via b" visits b, then a
-           {tag::imp, 2, 2, "<go> $2 (through|via|by way of) $1"},
+           // a place to pass on the way: "go to a via b" visits b, then a ("via b and c": b,
+           // c, then a)
+           {tag::imp, 2, any, "<go> @last (through|via|by way of) @butlast"},
            {tag::imp, 2, 2, "<go> $2 , (passing|going) through $1 (first|on the way|along the "
                             "way)?"},
-           {tag::imp, 2, 2, "(pass|go) through $1 on (the|your) way to $2"},
+           {tag::imp, 2, any, "(pass|go) through @butlast on (the|your) way to @last"},
            {tag::imp, 2, 2, "<go> $2 , but (go|pass) through $1 first"},
            {tag::imp, 2, 2, "<go> $2 after passing (through)? $1"},
            {tag::decl, 2, any, "@chain:sv_first_you:sv_mid:sv_last"},
@@ -267,6 +268,9 @@ const std::vector<pattern_forms>& pattern_table() {
            {tag::imp, 2, any, "@rpairs:ov_rlink:sep:lastsep"},
            {tag::imp, 2, 2, "<go> $2 , but (not|never) (before|until) (<going>|you have "
                             "<gone>|you <go>) $1"},
+           // the earlier place said last: "go to b , but first go to a" (a before b, both)
+           {tag::imp, 2, 2, "<go> $2 , but (before that|first) <go> $1"},
+           {tag::imp, 2, 2, "<go> $2 , but <go> $1 (first|before that|beforehand)"},
            {tag::neg, 2, 2, "(do not|never) <go> $2 (until|before) (you have <gone>|you <go>|"
                             "<going>) $1 , (and|but) (do|make sure to) <go> $2 "
                             "(eventually|in the end|at some point)"},
@@ -329,6 +333,7 @@ const std::vector<pattern_forms>& pattern_table() {
            {tag::decl, 2, 2, "$1 (is|stays|remains) <forbidden> (until|till) (you <see> $2|you "
                              "have <gone> $2|$2 has been visited)"},
            {tag::imp, 2, 2, "<go> $2 before (you <go>|<going>|you ever <go>) $1"},
+           {tag::imp, 2, 2, "before (you <go>|<going>|you ever <go>) $1 , <go> $2"},
            {tag::imp, 2, 2, "[first] <go> $2 , (and)? only (then|after that) (are you allowed "
                             "to|may you|can you) <go> $1"},
            {tag::decl, 2, 2, "(reaching|visiting) $2 (unlocks|opens up|is what unlocks) $1 , "
@@ -343,6 +348,7 @@ const std::vector<pattern_forms>& pattern_table() {
                             "past) $1 [(first|on the way|along the way)]"},
            {tag::imp, 2, 2, "<go> $2 while (avoiding|staying away from|steering clear of|"
                             "keeping away from) $1"},
+           {tag::imp, 2, 2, "<go> $2 , but not (through|via|by way of|past) $1"},
            {tag::imp, 2, 2, "(avoid|stay away from|steer clear of|do not (go|pass) through) $1 "
                             "(while <going>|on (the|your) way to|as you head to) $2"},
            {tag::imp, 2, 2, "on (the|your) way to $2 , (avoid|stay away from|do not (go|pass) "

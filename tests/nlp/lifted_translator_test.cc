@@ -60,12 +60,18 @@ TEST(LiftedTranslator, AlternativesAreOtherFormulasBestFirst) {
 // does lose; a default model that reads every one whole needs a new candidate here.
 struct clause_candidate {
   std::string command, first_clause, second_clause, reaction;
+  std::vector<std::string> reaction_places;
 };
 const clause_candidate clause_candidates[] = {
     {"go to a then b , and every time you reach a , go to b at the next step", "go to a then b",
-     "every time you reach a , go to b at the next step", "prompt_reaction"},
+     "every time you reach a , go to b at the next step", "prompt_reaction", {"a", "b"}},
     {"go to a then b , and whenever you visit a , go to b right after", "go to a then b",
-     "whenever you visit a , go to b right after", "prompt_reaction"},
+     "whenever you visit a , go to b right after", "prompt_reaction", {"a", "b"}},
+    {"go to a , then b , and once you have been to b , never visit a again", "go to a , then b",
+     "once you have been to b , never visit a again", "future_avoidance", {"b", "a"}},
+    {"go to a , then b , and once you have visited a , never go to b after that",
+     "go to a , then b", "once you have visited a , never go to b after that",
+     "future_avoidance", {"a", "b"}},
 };
 
 // A sentence read whole without its second clause: clause by clause it keeps it, and the
@@ -85,7 +91,7 @@ TEST(LiftedTranslator, ADroppedClauseIsReadClauseByClause) {
   EXPECT_TRUE(whole.clauses.empty());
   const auto t = shipped().translate(cmd);
   EXPECT_EQ(t.ltl, "& " + pattern("sequenced_visit", {"a", "b"}) + " " +
-                       pattern(picked->reaction, {"a", "b"}));
+                       pattern(picked->reaction, picked->reaction_places));
   EXPECT_NE(whole.ltl, t.ltl);
   EXPECT_EQ(t.clauses, (std::vector<std::string>{picked->first_clause, picked->second_clause}));
   EXPECT_EQ(t.sentence_ltl, whole.ltl);

@@ -235,6 +235,10 @@ TEST(Pipeline, AClauseByClauseReadingIsReadBackAsAWarning) {
       "counter, go to the bookshelf at the next step",
       "go to the kitchen counter then the bookshelf, and whenever you visit the kitchen "
       "counter, go to the bookshelf right after",
+      "go to the kitchen counter, then the bookshelf, and once you have been to the bookshelf, "
+      "never visit the kitchen counter again",
+      "go to the kitchen counter, then the bookshelf, and once you have visited the kitchen "
+      "counter, never go to the bookshelf after that",
   };
   std::string command;
   for (const auto& c : candidates) {
