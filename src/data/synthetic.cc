@@ -1237,7 +1237,7 @@ struct synthesizer::impl {
     // Pick a connector, then patterns that fit it.
     std::vector<const connector*> conns;
     for (const auto& c : k_connectors) {
-      if (c.needs == 'S' && opts.choice_parts <= 0) continue;  // commands of earlier versions
+      if (c.needs == 'S' && opts.choice_parts <= 0) continue;  // (the draws of before)
       if (c.parts == parts) conns.push_back(&c);
     }
     int conn_total = 0;

@@ -48,8 +48,8 @@ struct synth_options {
   /// Choices as parts of larger commands: the chance that a visit of two or three places in
   /// a conjunction is said as a choice between them ("go to a or b , but never go to c":
   /// & | F a F b G ! c), and the weight of sequences with a choice for a step ("go to either
-  /// a or b , then go to c": F & | a b F c). 0 draws none, so commands stay those of earlier
-  /// versions.
+  /// a or b , then go to c": F & | a b F c). 0 draws none and spends no random draw on them,
+  /// so a seed gives the commands it gave before the option existed.
   double choice_parts = 0.0;
   /// (pattern_type, n) pairs never to produce, alone or inside a composition. A pair also
   /// excludes every other pair whose formula is the same (visit 1 = lower_restricted 1 = F a).
