@@ -103,7 +103,8 @@ TEST(synthetic, every_gold_formula_parses_and_is_its_pattern) {
           want = want.empty() ? "F " + *p : "| F " + *p + " " + want;
         EXPECT_EQ(e.ltl, want) << e.utterance;
         EXPECT_EQ(e.props.size(), parts.size());
-        EXPECT_TRUE(words.contains("or")) << e.utterance;
+        EXPECT_TRUE(words.contains("or") || e.utterance.find("one of ") != std::string::npos)
+            << e.utterance;
       } else if (!std::all_of(parts.begin(), parts.end(), [](const std::string& t) {
                    return t == "past_avoidance";  // (a visit avoiding several places)
                  })) {
@@ -289,7 +290,10 @@ TEST(synthetic, choices_can_be_parts_of_larger_commands) {
                                const std::vector<std::string>& places) {
     const std::size_t before = places.size() - 1;  // the places said before "or"
     for (std::size_t i = before; i + 1 < w.size(); ++i) {
-      if (w[i] != "or" || w[i + 1] != places.back()) continue;
+      // "x or y", or "one of x and y"
+      const bool one_of = w[i] == "and" && i >= before + 2 && w[i - before - 1] == "of" &&
+                          w[i - before - 2] == "one";
+      if ((w[i] != "or" && !one_of) || w[i + 1] != places.back()) continue;
       if (std::equal(places.begin(), places.end() - 1, w.begin() + static_cast<long>(i - before)))
         return true;
     }
