@@ -621,6 +621,8 @@ const connector k_connectors[] = {
     {"<go> A , B , or C", 3, '|', false, 'P'},
     {"<go> either A , B , or C", 3, '|', false, 'P'},
     {"<go> (one|any|any one) of A , B , or C", 3, '|', false, 'P'},
+    {"<go> A , B , or C , whichever (you prefer|is closest|is nearer|is easier)", 3, '|', false,
+     'P'},
     {"<go> either A or B , then <go> C", 3, 's', false, 'S'},
     {"<go> A or B first , and then <go> C", 3, 's', false, 'S'},
     {"after you visit A or B , <go> C", 3, 's', false, 'S'},

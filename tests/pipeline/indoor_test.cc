@@ -272,7 +272,7 @@ TEST(IndoorCommands, EveryCommandTranslatesAndPlans) {
   ::testing::Test::RecordProperty("indoor_total", total);
   // Issue 5 asks for every command to pass, and the shipped models do: the floor is the total.
   // When commands are added, a failing one lowers it only with its cause written here.
-  constexpr int floor = 105;
+  constexpr int floor = 106;
   EXPECT_GE(pass, floor) << "indoor fixture: " << pass << " / " << total << " pass";
 }
 
