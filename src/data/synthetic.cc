@@ -1204,6 +1204,24 @@ struct synthesizer::impl {
     return toks;
   }
 
+  /// Connector `c`'s text with each of its parts a bare place ("go to a or b").
+  std::vector<std::string> say_places(const connector& c, const std::vector<std::string>& places,
+                                      std::mt19937_64& rng) const {
+    std::vector<std::vector<std::string>> bodies;
+    for (const auto& l : places) bodies.push_back({l});
+    return connect(c, bodies, rng);
+  }
+
+  /// The visit of any one of `places`: F a | F b | ...
+  static std::string any_visit(const std::vector<std::string>& places) {
+    std::string f;
+    for (std::size_t i = places.size(); i-- > 0;) {
+      const std::string visit = lbt_of(pattern::visit, 1, {places[i]});
+      f = f.empty() ? visit : "| " + visit + " " + f;
+    }
+    return f;
+  }
+
   /// A choice between `parts` places, connector `c` ('P'): "go to a or b" is F a | F b; or a
   /// sequence of three places with a choice for a step ('S'): "go to either a or b , then go
   /// to c" is F & | a b F c. None when the options do not allow a visit of one place (nor,
@@ -1215,9 +1233,7 @@ struct synthesizer::impl {
     std::vector<std::string> pool = opts.letters;
     if (pool.size() < static_cast<std::size_t>(parts)) return std::nullopt;
     const auto letters = draw_letters(static_cast<std::size_t>(parts), pool, rng);
-    std::vector<std::vector<std::string>> bodies;
-    for (const auto& l : letters) bodies.push_back({l});
-    const auto toks = connect(c, bodies, rng);
+    const auto toks = say_places(c, letters, rng);
     lifted_example e;
     e.props = letters;
     const std::string visit_name(ltl::pattern_name(pattern::visit));
@@ -1229,11 +1245,8 @@ struct synthesizer::impl {
       e.utterance = join_tokens(toks, opts.punctuation);
       return e;
     }
-    for (int i = parts - 1; i >= 0; --i) {
-      const std::string visit = lbt_of(pattern::visit, 1, {letters[static_cast<std::size_t>(i)]});
-      e.ltl = e.ltl.empty() ? visit : "| " + visit + " " + e.ltl;
-      e.pattern_type = e.pattern_type.empty() ? visit_name : visit_name + "+" + e.pattern_type;
-    }
+    e.ltl = any_visit(letters);
+    for (int i = 0; i < parts; ++i) e.pattern_type += (i > 0 ? "+" : "") + visit_name;
     e.utterance = join_tokens(toks, opts.punctuation);
     return e;
   }
@@ -1342,40 +1355,23 @@ struct synthesizer::impl {
           }
           letters = part_letters.front();
         }
+        std::vector<std::string> body;
         if (as_choice) {
           std::vector<const connector*> forms;
           for (const auto& f : k_connectors)
             if (f.needs == 'P' && f.parts == static_cast<int>(k)) forms.push_back(&f);
-          std::vector<std::vector<std::string>> places;
-          for (const auto& l : letters) places.push_back({l});
-          bodies.push_back(connect(*forms[pick(rng, forms.size())], places, rng));
-          part_letters.push_back(letters);
-          std::string f = "F " + letters.back();
-          for (std::size_t j = letters.size() - 1; j-- > 0;) f = "| F " + letters[j] + " " + f;
-          formulas.push_back(f);
-          type_names.emplace_back(ltl::pattern_name(p));
-          for (const auto& q : letters)
-            if (std::find(props.begin(), props.end(), q) == props.end()) props.push_back(q);
-          continue;
-        }
-        tag want_tag = tag::imp;
-        rendered r;
-        if (last && c.needs == 'G') {
-          r = render(p, n, letters, {tag::ger}, rng);
-          want_tag = tag::ger;
-        } else if (last && c.needs == 'W') {
-          r = render(p, n, letters, {tag::wout}, rng);
-          want_tag = tag::wout;
-        } else if (last && c.needs == 'E') {
-          r = render(p, n, letters, {tag::ell}, rng);
-          want_tag = tag::ell;
+          body = say_places(*forms[pick(rng, forms.size())], letters, rng);
         } else {
-          r = render(p, n, letters, {tag::imp, tag::neg, tag::decl}, rng);
+          // the last part in the form its connector needs
+          const char needs = last ? c.needs : 0;
+          body = needs == 'G'   ? render(p, n, letters, {tag::ger}, rng).tokens
+                 : needs == 'W' ? render(p, n, letters, {tag::wout}, rng).tokens
+                 : needs == 'E' ? render(p, n, letters, {tag::ell}, rng).tokens
+                                : render(p, n, letters, {tag::imp, tag::neg, tag::decl}, rng).tokens;
         }
-        (void)want_tag;
-        bodies.push_back(std::move(r.tokens));
+        bodies.push_back(std::move(body));
         part_letters.push_back(letters);
-        formulas.push_back(lbt_of(p, n, letters));
+        formulas.push_back(as_choice ? any_visit(letters) : lbt_of(p, n, letters));
         type_names.emplace_back(ltl::pattern_name(p));
         for (const auto& q : props_of(p, n, letters))
           if (std::find(props.begin(), props.end(), q) == props.end()) props.push_back(q);
