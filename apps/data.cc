@@ -44,6 +44,7 @@ struct data_args {
   std::string letters;
   double compositions = 0;
   double choice_parts = 0;
+  double counted_steps = 0;
   int max_props = 5;
   int max_count = 12;
   bool punct = false;
@@ -211,6 +212,7 @@ data::synth_options synth_options_of(const data_args& a) {
   data::synth_options o;
   o.composition_rate = a.compositions;
   o.choice_parts = a.choice_parts;
+  o.counted_steps = a.counted_steps;
   o.max_props = a.max_props;
   o.max_count = a.max_count;
   o.punctuation = a.punct;
@@ -244,6 +246,9 @@ int run_synth(const data_args& a) {
   }
   if (a.choice_parts < 0 || a.choice_parts > 1) {
     throw usage_error("data synth: --choice-parts must lie in [0, 1]");
+  }
+  if (a.counted_steps < 0 || a.counted_steps > 1) {
+    throw usage_error("data synth: --counted-steps must lie in [0, 1]");
   }
   data::synthesizer gen(synth_options_of(a));
   const auto rows = gen.generate(a.n, a.seed);
@@ -405,6 +410,9 @@ command add_data(CLI::App& root) {
                     "chance that a visit of several places inside a composition is said as a "
                     "choice (\"go to a or b and never go to c\"); also draws sequences with a "
                     "choice for a step, 0..1 (default 0)");
+  synth->add_option("--counted-steps", a->counted_steps,
+                    "chance that a sequence of two places is said with a counted last step "
+                    "(\"go to a , then b twice\"), alone or in a composition, 0..1 (default 0)");
   synth->add_option("--max-props", a->max_props, "most propositions of list patterns (default 5)");
   synth->add_option("--max-count", a->max_count,
                     "largest visit count of restricted avoidances (default 12)");

@@ -568,6 +568,7 @@ corpus build_corpus(const std::string& data_dir, const corpus_options& o) {
     so.composition_rate = o.synthetic_composition_rate;
     so.reused_places = o.synthetic_reused_places;
     so.choice_parts = o.synthetic_choice_parts;
+    so.counted_steps = o.synthetic_counted_steps;
     if (o.postposed_clauses) so.postposed_clauses = 0.5;
     data::exclude_held_out(so, c.held);
     data::synthesizer gen(so);

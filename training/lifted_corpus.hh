@@ -70,6 +70,7 @@ struct corpus_options {
   double synthetic_composition_rate = 0.25;  ///< share of those that are 2-3 pattern compositions
   double synthetic_reused_places = data::synth_options{}.reused_places;
   double synthetic_choice_parts = 0.0;  ///< data::synth_options::choice_parts
+  double synthetic_counted_steps = 0.0;  ///< data::synth_options::counted_steps
   /// Human rows of a pattern type with few rows are repeated until the type has at least this
   /// many examples per epoch (0: no upsampling beyond human_repeat).
   int min_type_examples = 0;

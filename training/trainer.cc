@@ -325,6 +325,7 @@ int train_lifted(const train_options& o, std::ostream& log) {
   co.synthetic_composition_rate = o.synthetic_composition_rate;
   co.synthetic_reused_places = o.synthetic_reused_places;
   co.synthetic_choice_parts = o.synthetic_choice_parts;
+  co.synthetic_counted_steps = o.synthetic_counted_steps;
   co.min_type_examples = o.min_type_examples;
   co.validation = o.validation;
   co.validation_types = o.validation_types;
@@ -476,6 +477,8 @@ int train_lifted(const train_options& o, std::ostream& log) {
     meta["synthetic_reused_places"] = std::to_string(o.synthetic_reused_places);
   if (o.synthetic_choice_parts > 0)
     meta["synthetic_choice_parts"] = std::to_string(o.synthetic_choice_parts);
+  if (o.synthetic_counted_steps > 0)
+    meta["synthetic_counted_steps"] = std::to_string(o.synthetic_counted_steps);
   meta["min_type_examples"] = std::to_string(o.min_type_examples);
   meta["validation"] = std::to_string(corp.validation.size());
   return meta;

@@ -573,14 +573,17 @@ const char* const k_number_words[] = {
 // places, every part the visit of one place said as the bare place ("go to a or b", F a | F b).
 // "S": a sequence of three places, one step of it a choice between two: op 's' chooses first
 // ("go to either a or b , then go to c", F & | a b F c), op 't' last (F & a F | b c); drawn only
-// with synth_options::choice_parts.
+// with synth_options::choice_parts. "Q" (op 'q'): a sequence of two places whose last step is
+// counted, A the first place and B the counted step ("go to a , then b twice", F & a and then
+// exactly two visits of b); drawn only with synth_options::counted_steps.
 struct connector {
   const char* text;
   int parts;
   char op;        // '&', '|', 'm' (A & (B | C)), or 's' / 't' (sequences with a choice)
   bool b_restrictive = false;  // only when the last part is an avoidance
   char needs = 0;              // 'G' / 'W' / 'E': the last part must have that form; 'P'
-                               // every part is a bare place; 'S' as 'P', a sequence
+                               // every part is a bare place; 'S' as 'P', a sequence; 'Q' a
+                               // sequence with a counted last step
 };
 
 const connector k_connectors[] = {
@@ -628,6 +631,11 @@ const connector k_connectors[] = {
     {"after you visit A or B , <go> C", 3, 's', false, 'S'},
     {"<go> A , then <go> either B or C", 3, 't', false, 'S'},
     {"<go> A first , and then <go> B or C", 3, 't', false, 'S'},
+    {"<go> A , then B", 2, 'q', false, 'Q'},
+    {"<go> A and then B", 2, 'q', false, 'Q'},
+    {"first <go> A , then B", 2, 'q', false, 'Q'},
+    {"<go> A first , and then B", 2, 'q', false, 'Q'},
+    {"<go> A , and after that B", 2, 'q', false, 'Q'},
     {"A , and either B or C", 3, 'm'},
     {"A . in addition , either B or C", 3, 'm'},
 };
@@ -1222,6 +1230,44 @@ struct synthesizer::impl {
     return f;
   }
 
+  /// The counted last step of a sequence ('Q'): its words ("b twice", "visit b at least three
+  /// times"), its formula (the count of `place` from the moment of the step before) and the
+  /// composition's type name. A bare count is exact, as everywhere in the grammar. None when
+  /// the options allow no count of two or more (or not the sequence of two places).
+  struct counted_step_text {
+    std::vector<std::string> body;
+    std::string formula, type_name;
+  };
+  std::optional<counted_step_text> counted_step(const std::string& place,
+                                                std::mt19937_64& rng) const {
+    const pattern p = chance(rng, 0.6) ? pattern::exact_restricted_avoidance
+                                       : pattern::lower_restricted_avoidance;
+    const int n = draw_n(p, rng, 0);
+    if (n < 2 || !allowed(p, n) || !allowed(pattern::sequenced_visit, 2)) return std::nullopt;
+    const auto& g = the_grammar();
+    counted_step_text out;
+    const std::vector<std::string> letters = {place};
+    if (chance(rng, 0.5)) {
+      out.body = render(p, n, letters, {tag::imp}, rng).tokens;
+    } else {
+      // "b twice" / "go to b at least three times"
+      if (chance(rng, 0.4)) g.expand(parse_template("<go>"), {}, rng, out.body);
+      out.body.push_back(place);
+      std::vector<std::string> phrase;
+      if (p == pattern::exact_restricted_avoidance && chance(rng, 0.5)) {
+        const auto forms = times_forms(n);
+        g.expand(parse_template(forms[pick(rng, forms.size())]), {}, rng, phrase);
+      } else {
+        phrase = render(p, n, letters, {tag::ell}, rng).tokens;
+      }
+      out.body.insert(out.body.end(), phrase.begin(), phrase.end());
+    }
+    out.formula = lbt_of(p, n, letters);
+    out.type_name = std::string(ltl::pattern_name(pattern::sequenced_visit)) + "+" +
+                    std::string(ltl::pattern_name(p));
+    return out;
+  }
+
   /// A choice between `parts` places, connector `c` ('P'): "go to a or b" is F a | F b; or a
   /// sequence of three places with a choice for a step ('S'): "go to either a or b , then go
   /// to c" is F & | a b F c. None when the options do not allow a visit of one place (nor,
@@ -1257,6 +1303,7 @@ struct synthesizer::impl {
     std::vector<const connector*> conns;
     for (const auto& c : k_connectors) {
       if (c.needs == 'S' && opts.choice_parts <= 0) continue;  // (the draws of before)
+      if (c.needs == 'Q' && opts.counted_steps <= 0) continue;
       if (c.parts == parts) conns.push_back(&c);
     }
     int conn_total = 0;
@@ -1274,6 +1321,20 @@ struct synthesizer::impl {
       if (c.needs == 'P' || c.needs == 'S') {
         if (auto e = choice_of_places(c, parts, rng)) return *std::move(e);
         continue;
+      }
+      if (c.needs == 'Q') {
+        if (!chance(rng, opts.counted_steps)) continue;
+        std::vector<std::string> pool = opts.letters;
+        if (pool.size() < 2) continue;
+        const auto letters = draw_letters(2, pool, rng);
+        auto step = counted_step(letters[1], rng);
+        if (!step) continue;
+        lifted_example e;
+        e.props = letters;
+        e.ltl = "F & " + letters[0] + " " + step->formula;
+        e.pattern_type = step->type_name;
+        e.utterance = join_tokens(connect(c, {{letters[0]}, step->body}, rng), opts.punctuation);
+        return e;
       }
       std::vector<pattern> chosen;
       std::vector<pattern> candidates = patterns;
@@ -1327,7 +1388,14 @@ struct synthesizer::impl {
                                !(last && c.needs) &&
                                !avoids_while && opts.choice_parts > 0 &&
                                allowed(pattern::visit, 1) && chance(rng, opts.choice_parts);
-        const int n = as_choice ? (chance(rng, 0.75) ? 2 : 3) : draw_part_n(p, rng);
+        // a sequence of two places with a counted last step ("go to a , then b twice , and
+        // always avoid c")
+        const bool as_counted = !as_choice && p == pattern::sequenced_visit && c.op == '&' &&
+                                c.needs != 'E' && !(last && c.needs) && !avoids_while &&
+                                opts.counted_steps > 0 && chance(rng, opts.counted_steps);
+        const int n = as_choice    ? (chance(rng, 0.75) ? 2 : 3)
+                      : as_counted ? 2
+                                   : draw_part_n(p, rng);
         const std::size_t k = is_counted(p) ? 1 : static_cast<std::size_t>(n);
         if (n < 0 || pool.size() < k) {
           failed = true;
@@ -1356,7 +1424,20 @@ struct synthesizer::impl {
           letters = part_letters.front();
         }
         std::vector<std::string> body;
-        if (as_choice) {
+        std::string formula;
+        if (as_counted) {
+          auto step = counted_step(letters[1], rng);
+          if (!step) {
+            failed = true;
+            break;
+          }
+          std::vector<const connector*> forms;
+          for (const auto& f : k_connectors)
+            if (f.needs == 'Q') forms.push_back(&f);
+          body = connect(*forms[pick(rng, forms.size())], {{letters[0]}, step->body}, rng);
+          formula = "F & " + letters[0] + " " + step->formula;
+          type_names.push_back(std::move(step->type_name));
+        } else if (as_choice) {
           std::vector<const connector*> forms;
           for (const auto& f : k_connectors)
             if (f.needs == 'P' && f.parts == static_cast<int>(k)) forms.push_back(&f);
@@ -1371,8 +1452,11 @@ struct synthesizer::impl {
         }
         bodies.push_back(std::move(body));
         part_letters.push_back(letters);
-        formulas.push_back(as_choice ? any_visit(letters) : lbt_of(p, n, letters));
-        type_names.emplace_back(ltl::pattern_name(p));
+        if (!as_counted) {
+          formula = as_choice ? any_visit(letters) : lbt_of(p, n, letters);
+          type_names.emplace_back(ltl::pattern_name(p));
+        }
+        formulas.push_back(std::move(formula));
         for (const auto& q : props_of(p, n, letters))
           if (std::find(props.begin(), props.end(), q) == props.end()) props.push_back(q);
       }
@@ -1444,6 +1528,8 @@ synthesizer::synthesizer(synth_options options) : impl_(std::make_unique<impl>()
     throw std::invalid_argument("synthetic: postposed_clauses must lie in [0, 1]");
   if (!(o.choice_parts >= 0 && o.choice_parts <= 1))
     throw std::invalid_argument("synthetic: choice_parts must lie in [0, 1]");
+  if (!(o.counted_steps >= 0 && o.counted_steps <= 1))
+    throw std::invalid_argument("synthetic: counted_steps must lie in [0, 1]");
   if (o.max_parts < 2 || o.max_parts > 3) o.max_parts = std::clamp(o.max_parts, 2, 3);
   for (const auto& [type, n] : o.exclude_pattern_n) {
     const auto p = ltl::pattern_from_name(type);

@@ -183,6 +183,15 @@ class renderer {
       case op::F:
         if (f[0].is_boolean())
           return "eventually " + clause(f[0]);
+        // a step of a sequence followed by a pattern that is not a plain visit: "eventually be
+        // at A, and after that visit B exactly twice" (F (a & L2(b)) counts from where a holds)
+        if (f[0].is(op::And) && f[0].children().size() == 2 && f[0][0].is_boolean() &&
+            !(f[0][1].is(op::F) && f[0][1][0].is_boolean())) {
+          const ltl::recognition rec = ltl::recognize(f[0][1], o_.recognize);
+          if (rec.shape == ltl::recognition::shape_kind::single && rec.parts.size() == 1)
+            return "eventually " + clause(f[0][0]) + ", and after that " +
+                   pattern_clause(rec.parts[0]);
+        }
         // a step of a sequence: F (b & F g), b a state ("be at A or at B, then ...")
         if (f[0].is(op::And) && f[0].children().size() == 2 && f[0][0].is_boolean() &&
             f[0][1].is(op::F))

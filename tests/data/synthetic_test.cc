@@ -352,6 +352,73 @@ TEST(synthetic, choices_can_be_parts_of_larger_commands) {
   EXPECT_THROW(synthesizer{bad}, std::invalid_argument);
 }
 
+TEST(synthetic, a_sequence_may_end_with_a_counted_step) {
+  // synth_options::counted_steps: "go to a , then b twice" is F & a and, from there, exactly
+  // two visits of b (a bare count is exact); "then b at least three times" the lower count;
+  // alone or as a part of a conjunction ("... , and always avoid c"); none at 0.
+  const auto draw = [](double chance) {
+    synth_options o;
+    o.composition_rate = 1.0;
+    o.counted_steps = chance;
+    return synthesizer(o).generate(6000, 11);
+  };
+  // the counted formula of `place` that `f` is, if any
+  const auto count_of = [](const std::string& f, const std::string& place) {
+    for (pattern p : {pattern::exact_restricted_avoidance, pattern::lower_restricted_avoidance})
+      for (int n = 2; n <= 12; ++n)
+        if (ltl::instantiate(p, std::vector<std::string>{place}, n).lbt == f) return n;
+    return 0;
+  };
+  // the conjunct F & a (count of b) of `e`, if any: its places
+  const auto counted_sequence = [&](const lifted_example& e) {
+    std::vector<std::string> parts, todo = {e.ltl};
+    while (!todo.empty()) {
+      std::string f = todo.back();
+      todo.pop_back();
+      if (f.starts_with("& ")) {
+        const auto [x, y] = lbt_operands(f);
+        todo.push_back(x);
+        todo.push_back(y);
+      } else {
+        parts.push_back(f);
+      }
+    }
+    for (const auto& f : parts)
+      for (const auto& a : e.props)
+        for (const auto& b : e.props)
+          if (a != b && f.starts_with("F & " + a + " ") &&
+              count_of(f.substr(("F & " + a + " ").size()), b) >= 2)
+            return std::pair{a, b};
+    return std::pair{std::string(), std::string()};
+  };
+  int alone = 0, inside = 0;
+  for (const auto& e : draw(1.0)) {
+    const auto [a, b] = counted_sequence(e);
+    if (a.empty()) continue;
+    (e.ltl.starts_with("F ") ? alone : inside) += 1;
+    const bool exact = e.pattern_type.find("sequenced_visit+exact_restricted") != std::string::npos;
+    const bool lower = e.pattern_type.find("sequenced_visit+lower_restricted") != std::string::npos;
+    EXPECT_TRUE(exact || lower) << e.pattern_type;
+    // a said before (the last mention of) b
+    const auto w = " " + e.utterance + " ";
+    EXPECT_LT(w.find(" " + a + " "), w.rfind(" " + b + " ")) << e.utterance;
+    EXPECT_TRUE(ltl::parse_lbt(e.ltl).ok()) << e.ltl;
+  }
+  EXPECT_GT(alone, 100);
+  EXPECT_GT(inside, 100);
+  for (const auto& e : draw(0.0)) EXPECT_TRUE(counted_sequence(e).first.empty()) << e.ltl;
+  // held-out counts stay out
+  synth_options held;
+  held.composition_rate = 1.0;
+  held.counted_steps = 1.0;
+  held.exclude_types = {"exact_restricted_avoidance"};
+  for (const auto& e : synthesizer(held).generate(3000, 2))
+    EXPECT_EQ(e.ltl.find(" M "), std::string::npos) << e.utterance;
+  synth_options bad;
+  bad.counted_steps = 2;
+  EXPECT_THROW(synthesizer{bad}, std::invalid_argument);
+}
+
 TEST(synthetic, opening_clauses_can_come_last_with_the_same_formula) {
   // synth_options::postposed_clauses: at 1 every form that opens with a clause ("as soon as you
   // reach a , go to b") has it last instead

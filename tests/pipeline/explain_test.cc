@@ -230,6 +230,10 @@ TEST(Explain, CompositionalRendering) {
       {"F((a | b) & F c)",
        "eventually be either at desk A or at the kitchen counter, and after that eventually be "
        "at the bookshelf"},
+      {"F(a & ((b & F(!b & F b)) M (!b | G(b | G(!b | G(b | G !b))))))",
+       "eventually be at desk A, and after that visit the kitchen counter exactly twice"},
+      {"F(a & F(b & (b U (!b & (!b U F b)))))",
+       "eventually be at desk A, and after that visit the kitchen counter at least twice"},
       {"(a -> F b) & (b -> F c)",
        "(if you are at desk A, then eventually be at the kitchen counter), and (if you are at "
        "the kitchen counter, then eventually be at the bookshelf)"},

@@ -51,6 +51,11 @@ struct synth_options {
   /// a or b , then go to c": F & | a b F c). 0 draws none and spends no random draw on them,
   /// so a seed gives the commands it gave before the option existed.
   double choice_parts = 0.0;
+  /// Sequences whose last step is counted ("go to a , then b twice": F & a and, from then on,
+  /// exactly two visits of b; "then visit b at least three times"): the chance that a
+  /// sequenced visit of two places in a conjunction is said that way, and of such a sequence
+  /// alone where the connector draw offers one. 0 draws none and spends no random draw on them.
+  double counted_steps = 0.0;
   /// (pattern_type, n) pairs never to produce, alone or inside a composition. A pair also
   /// excludes every other pair whose formula is the same (visit 1 = lower_restricted 1 = F a).
   std::set<std::pair<std::string, int>> exclude_pattern_n;
