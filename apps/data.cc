@@ -45,6 +45,7 @@ struct data_args {
   double compositions = 0;
   double choice_parts = 0;
   double counted_steps = 0;
+  double stays = 0;
   int max_props = 5;
   int max_count = 12;
   bool punct = false;
@@ -213,6 +214,7 @@ data::synth_options synth_options_of(const data_args& a) {
   o.composition_rate = a.compositions;
   o.choice_parts = a.choice_parts;
   o.counted_steps = a.counted_steps;
+  o.stays = a.stays;
   o.max_props = a.max_props;
   o.max_count = a.max_count;
   o.punctuation = a.punct;
@@ -249,6 +251,9 @@ int run_synth(const data_args& a) {
   }
   if (a.counted_steps < 0 || a.counted_steps > 1) {
     throw usage_error("data synth: --counted-steps must lie in [0, 1]");
+  }
+  if (a.stays < 0 || a.stays > 1) {
+    throw usage_error("data synth: --stays must lie in [0, 1]");
   }
   data::synthesizer gen(synth_options_of(a));
   const auto rows = gen.generate(a.n, a.seed);
@@ -413,6 +418,9 @@ command add_data(CLI::App& root) {
   synth->add_option("--counted-steps", a->counted_steps,
                     "chance that a sequence of two places is said with a counted last step "
                     "(\"go to a , then b twice\"), alone or in a composition, 0..1 (default 0)");
+  synth->add_option("--stays", a->stays,
+                    "chance that a visit of one place is said with the robot staying there "
+                    "(\"go to a and stay there\": F G a), 0..1 (default 0)");
   synth->add_option("--max-props", a->max_props, "most propositions of list patterns (default 5)");
   synth->add_option("--max-count", a->max_count,
                     "largest visit count of restricted avoidances (default 12)");

@@ -24,7 +24,7 @@ struct train_args {
   int synthetic = 10000, min_type = 120, validation = 0;
   float short_parts = 0, shared_places = 0, either = 0, open_bias = 0,
         reused_places = static_cast<float>(data::synth_options{}.reused_places),
-        choice_parts = 0, counted_steps = 0;
+        choice_parts = 0, counted_steps = 0, stays = 0;
   std::string vectors, init;
   std::vector<std::string> validation_types, extra;
   int init_member = 0;
@@ -86,6 +86,10 @@ command add_train(CLI::App& root) {
   lifted->add_option("--counted-steps", args->counted_steps,
                      "chance that a grammar sequence of two places is said with a counted last "
                      "step (\"go to a , then b twice\"), alone or inside a composition")
+      ->check(CLI::Range(0.0, 1.0));
+  lifted->add_option("--stays", args->stays,
+                     "chance that a grammar visit of one place is said with the robot staying "
+                     "there (\"go to a and stay there\": F G a)")
       ->check(CLI::Range(0.0, 1.0));
   lifted->add_flag("--clause-lists", args->clause_lists,
                    "also vary the number of places of rows that name one place per clause (\"go to "
@@ -191,6 +195,7 @@ command add_train(CLI::App& root) {
     o.synthetic_reused_places = args->reused_places;
     o.synthetic_choice_parts = args->choice_parts;
     o.synthetic_counted_steps = args->counted_steps;
+    o.synthetic_stays = args->stays;
     o.clause_lists = args->clause_lists;
     o.period_lists = args->period_lists;
     o.postposed_clauses = args->postposed_clauses;

@@ -61,6 +61,8 @@ struct train_options {
   float synthetic_choice_parts = 0.0f;
   /// sequences with a counted last step (data::synth_options::counted_steps)
   float synthetic_counted_steps = 0.0f;
+  /// visits said with the robot staying there (data::synth_options::stays)
+  float synthetic_stays = 0.0f;
   int min_type_examples = 120;   ///< upsample rare pattern types to this many examples per epoch
   /// Distinct human training sentences held out as a validation set (scored after every epoch,
   /// equivalence verdicts; never trained on). 0: none.

@@ -326,6 +326,7 @@ int train_lifted(const train_options& o, std::ostream& log) {
   co.synthetic_reused_places = o.synthetic_reused_places;
   co.synthetic_choice_parts = o.synthetic_choice_parts;
   co.synthetic_counted_steps = o.synthetic_counted_steps;
+  co.synthetic_stays = o.synthetic_stays;
   co.min_type_examples = o.min_type_examples;
   co.validation = o.validation;
   co.validation_types = o.validation_types;
@@ -479,6 +480,7 @@ int train_lifted(const train_options& o, std::ostream& log) {
     meta["synthetic_choice_parts"] = std::to_string(o.synthetic_choice_parts);
   if (o.synthetic_counted_steps > 0)
     meta["synthetic_counted_steps"] = std::to_string(o.synthetic_counted_steps);
+  if (o.synthetic_stays > 0) meta["synthetic_stays"] = std::to_string(o.synthetic_stays);
   meta["min_type_examples"] = std::to_string(o.min_type_examples);
   meta["validation"] = std::to_string(corp.validation.size());
   return meta;

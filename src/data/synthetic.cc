@@ -566,6 +566,19 @@ const char* const k_number_words[] = {
     "seven",  "eight",  "nine",      "ten",      "eleven",  "twelve",  "thirteen",
     "fourteen", "fifteen", "sixteen", "seventeen", "eighteen", "nineteen", "twenty"};
 
+// A visit of one place after which the robot stays there for good ("go to a and stay there",
+// F G a); drawn only with synth_options::stays. Not "wait there", which the human data follows
+// with "until" (the wait pattern).
+const char* const k_stay_forms[] = {
+    "<go> $1 and (stay|remain) there",
+    "<go> $1 and (stay|remain) there (forever|for good|from then on|indefinitely)",
+    "<go> $1 and (do not|never) leave (it|again)?",
+    "(end up|finish|end) at $1 and (stay|remain) there",
+    "<go> $1 and (stay|remain) put",
+    "(stay|remain) at $1 (forever|for good) once you (get|arrive) there",
+    "<go> $1 and (park|settle) there",
+};
+
 // ---- composition connectors ---------------------------------------------------------------
 
 // A and B: "A" and "B" stand for the parts; "G" for B's gerund form, "W" for its "without"
@@ -603,6 +616,7 @@ const connector k_connectors[] = {
     {"A but E", 2, '&', false, 'E'},
     {"A and E", 2, '&', false, 'E'},
     {"either A , or B", 2, '|'},
+    {"A , or B", 2, '|'},
     {"either A or B", 2, '|'},
     {"A . alternatively , B", 2, '|'},
     {"A , or alternatively B", 2, '|'},
@@ -1038,6 +1052,9 @@ struct rendered {
   tag t = tag::imp;
 };
 
+/// The pattern type of a stay (F G a): not one of the dataset's patterns.
+constexpr std::string_view k_stay_type = "stay";
+
 bool is_list(pattern p) { return ltl::arity(p).kind == ltl::arity_kind::list; }
 bool is_counted(pattern p) { return ltl::arity(p).kind == ltl::arity_kind::counted; }
 
@@ -1180,6 +1197,16 @@ struct synthesizer::impl {
     std::vector<std::string> pool = opts.letters;
     const std::size_t k = is_counted(p) ? 1 : static_cast<std::size_t>(n);
     const auto letters = draw_letters(k, pool, rng);
+    if (p == pattern::visit && n == 1 && opts.stays > 0 && chance(rng, opts.stays)) {
+      auto toks = stay(letters[0], rng);
+      add_fillers(toks, tag::imp, rng);
+      lifted_example e;
+      e.pattern_type = k_stay_type;
+      e.props = letters;
+      e.utterance = join_tokens(toks, opts.punctuation);
+      e.ltl = stay_formula(letters[0]);
+      return e;
+    }
     auto r = render(p, n, letters, {tag::imp, tag::neg, tag::decl}, rng);
     if (opts.postposed_clauses > 0 && chance(rng, opts.postposed_clauses)) {
       if (auto moved = postpose_opening_clauses(r.tokens); !moved.empty()) r.tokens = std::move(moved);
@@ -1230,6 +1257,24 @@ struct synthesizer::impl {
     return f;
   }
 
+  /// The words of a visit of `place` after which the robot stays there ("go to a and stay
+  /// there") and its formula, F G a.
+  std::vector<std::string> stay(const std::string& place, std::mt19937_64& rng) const {
+    std::vector<std::string> toks;
+    const std::vector<std::string> letters = {place};
+    the_grammar().expand(parse_template(k_stay_forms[pick(rng, std::size(k_stay_forms))]),
+                         {letters, 0, opts.punctuation}, rng, toks);
+    return toks;
+  }
+  static std::string stay_formula(const std::string& place) { return "F G " + place; }
+
+  /// The formula of a sequence of three places with a choice for a step, connector `c` ('S'):
+  /// F & | a b F c when it chooses first (op 's'), F & a F | b c when last.
+  static std::string choice_sequence(const connector& c, const std::vector<std::string>& l) {
+    return c.op == 's' ? "F & | " + l[0] + " " + l[1] + " F " + l[2]
+                       : "F & " + l[0] + " F | " + l[1] + " " + l[2];
+  }
+
   /// The counted last step of a sequence ('Q'): its words ("b twice", "visit b at least three
   /// times"), its formula (the count of `place` from the moment of the step before) and the
   /// composition's type name. A bare count is exact, as everywhere in the grammar. None when
@@ -1240,6 +1285,13 @@ struct synthesizer::impl {
   };
   std::optional<counted_step_text> counted_step(const std::string& place,
                                                 std::mt19937_64& rng) const {
+    // (a share `stays` of the last steps is a stay instead: "then go to b and stay there")
+    if (opts.stays > 0 && chance(rng, opts.stays)) {
+      if (!allowed(pattern::sequenced_visit, 2)) return std::nullopt;
+      return counted_step_text{stay(place, rng), stay_formula(place),
+                               std::string(ltl::pattern_name(pattern::sequenced_visit)) +
+                                   "+" + std::string(k_stay_type)};
+    }
     const pattern p = chance(rng, 0.6) ? pattern::exact_restricted_avoidance
                                        : pattern::lower_restricted_avoidance;
     const int n = draw_n(p, rng, 0);
@@ -1284,9 +1336,7 @@ struct synthesizer::impl {
     e.props = letters;
     const std::string visit_name(ltl::pattern_name(pattern::visit));
     if (c.needs == 'S') {
-      const auto& l = letters;
-      e.ltl = c.op == 's' ? "F & | " + l[0] + " " + l[1] + " F " + l[2]
-                          : "F & " + l[0] + " F | " + l[1] + " " + l[2];
+      e.ltl = choice_sequence(c, letters);
       e.pattern_type = std::string(ltl::pattern_name(pattern::sequenced_visit)) + "+" + visit_name;
       e.utterance = join_tokens(toks, opts.punctuation);
       return e;
@@ -1393,9 +1443,21 @@ struct synthesizer::impl {
         const bool as_counted = !as_choice && p == pattern::sequenced_visit && c.op == '&' &&
                                 c.needs != 'E' && !(last && c.needs) && !avoids_while &&
                                 opts.counted_steps > 0 && chance(rng, opts.counted_steps);
-        const int n = as_choice    ? (chance(rng, 0.75) ? 2 : 3)
-                      : as_counted ? 2
-                                   : draw_part_n(p, rng);
+        // a sequence of three places with a choice for a step ("go to a or b , then c , and
+        // never go to d")
+        const bool as_choice_step = !as_choice && !as_counted && p == pattern::sequenced_visit &&
+                                    c.op == '&' && c.needs != 'E' && !(last && c.needs) &&
+                                    !avoids_while && opts.choice_parts > 0 &&
+                                    allowed(pattern::visit, 1) && chance(rng, opts.choice_parts);
+        const int n = as_choice        ? (chance(rng, 0.75) ? 2 : 3)
+                      : as_counted     ? 2
+                      : as_choice_step ? 3
+                                       : draw_part_n(p, rng);
+        // a visit of one place after which the robot stays there ("go to a and stay there ,
+        // but never go to b")
+        const bool as_stay = p == pattern::visit && n == 1 && !as_choice && c.op == '&' &&
+                             c.needs != 'E' && !(last && c.needs) && !avoids_while &&
+                             opts.stays > 0 && chance(rng, opts.stays);
         const std::size_t k = is_counted(p) ? 1 : static_cast<std::size_t>(n);
         if (n < 0 || pool.size() < k) {
           failed = true;
@@ -1437,6 +1499,19 @@ struct synthesizer::impl {
           body = connect(*forms[pick(rng, forms.size())], {{letters[0]}, step->body}, rng);
           formula = "F & " + letters[0] + " " + step->formula;
           type_names.push_back(std::move(step->type_name));
+        } else if (as_stay) {
+          body = stay(letters[0], rng);
+          formula = stay_formula(letters[0]);
+          type_names.emplace_back(k_stay_type);
+        } else if (as_choice_step) {
+          std::vector<const connector*> forms;
+          for (const auto& f : k_connectors)
+            if (f.needs == 'S') forms.push_back(&f);
+          const connector& f = *forms[pick(rng, forms.size())];
+          body = say_places(f, letters, rng);
+          formula = choice_sequence(f, letters);
+          type_names.push_back(std::string(ltl::pattern_name(pattern::sequenced_visit)) + "+" +
+                               std::string(ltl::pattern_name(pattern::visit)));
         } else if (as_choice) {
           std::vector<const connector*> forms;
           for (const auto& f : k_connectors)
@@ -1452,7 +1527,7 @@ struct synthesizer::impl {
         }
         bodies.push_back(std::move(body));
         part_letters.push_back(letters);
-        if (!as_counted) {
+        if (!as_counted && !as_choice_step && !as_stay) {
           formula = as_choice ? any_visit(letters) : lbt_of(p, n, letters);
           type_names.emplace_back(ltl::pattern_name(p));
         }
@@ -1530,6 +1605,8 @@ synthesizer::synthesizer(synth_options options) : impl_(std::make_unique<impl>()
     throw std::invalid_argument("synthetic: choice_parts must lie in [0, 1]");
   if (!(o.counted_steps >= 0 && o.counted_steps <= 1))
     throw std::invalid_argument("synthetic: counted_steps must lie in [0, 1]");
+  if (!(o.stays >= 0 && o.stays <= 1))
+    throw std::invalid_argument("synthetic: stays must lie in [0, 1]");
   if (o.max_parts < 2 || o.max_parts > 3) o.max_parts = std::clamp(o.max_parts, 2, 3);
   for (const auto& [type, n] : o.exclude_pattern_n) {
     const auto p = ltl::pattern_from_name(type);

@@ -183,6 +183,8 @@ class renderer {
       case op::F:
         if (f[0].is_boolean())
           return "eventually " + clause(f[0]);
+        if (f[0].is(op::G) && f[0][0].is_ap())
+          return "go to " + name(f[0][0]) + " and stay there";
         // a step of a sequence followed by a pattern that is not a plain visit: "eventually be
         // at A, and after that visit B exactly twice" (F (a & L2(b)) counts from where a holds)
         if (f[0].is(op::And) && f[0].children().size() == 2 && f[0][0].is_boolean() &&

@@ -340,6 +340,25 @@ TEST(synthetic, choices_can_be_parts_of_larger_commands) {
         << e.utterance << " : " << e.ltl;
   }
   EXPECT_GT(sequences, 50);
+  // a sequence with a choice step as a part of a conjunction ("go to a or b , then c , and
+  // never go to d")
+  int sequence_parts = 0;
+  for (const auto& e : draw(1.0, 2)) {
+    if (!e.ltl.starts_with("& ")) continue;
+    const auto [x, y] = lbt_operands(e.ltl);
+    for (const auto& part : {x, y}) {
+      const auto w = words(part);  // F & | a b F c or F & a F | b c
+      if (w.size() != 7 || w[0] != "F" || w[1] != "&") continue;
+      const bool first = w[2] == "|" && w[5] == "F";
+      const bool last = w[3] == "F" && w[4] == "|";
+      if (!first && !last) continue;
+      ++sequence_parts;
+      EXPECT_TRUE(first ? says_choice(words(e.utterance), {w[3], w[4]})
+                        : says_choice(words(e.utterance), {w[5], w[6]}))
+          << e.utterance << " : " << e.ltl;
+    }
+  }
+  EXPECT_GT(sequence_parts, 50);
   for (const auto& e : draw(0.0, 3)) {
     EXPECT_FALSE(e.pattern_type == "sequenced_visit+visit" && e.ltl.starts_with("F ")) << e.ltl;
     if (e.ltl.starts_with("& ")) {
@@ -416,6 +435,49 @@ TEST(synthetic, a_sequence_may_end_with_a_counted_step) {
     EXPECT_EQ(e.ltl.find(" M "), std::string::npos) << e.utterance;
   synth_options bad;
   bad.counted_steps = 2;
+  EXPECT_THROW(synthesizer{bad}, std::invalid_argument);
+}
+
+TEST(synthetic, a_visit_may_end_in_a_stay) {
+  // synth_options::stays: "go to a and stay there" is F G a, alone, as a part of a
+  // conjunction, or the last step of a sequence (F & a F G b); none at 0, none when the visit
+  // is held out.
+  const auto draw = [](double chance, std::set<std::string> excluded = {}) {
+    synth_options o;
+    o.composition_rate = 0.5;
+    o.counted_steps = 0.5;
+    o.stays = chance;
+    o.exclude_types = std::move(excluded);
+    return synthesizer(o).generate(6000, 4);
+  };
+  int alone = 0, parts = 0, steps = 0;
+  for (const auto& e : draw(0.5)) {
+    const auto labels = pattern_labels(e.pattern_type);
+    const bool stays = std::find(labels.begin(), labels.end(), "stay") != labels.end();
+    if (!stays) {
+      EXPECT_EQ(e.ltl.find("F G "), std::string::npos) << e.utterance << " : " << e.ltl;
+      continue;
+    }
+    if (e.pattern_type == "stay") {
+      ++alone;
+      ASSERT_EQ(e.props.size(), 1u);
+      EXPECT_EQ(e.ltl, "F G " + e.props[0]) << e.utterance;
+      EXPECT_NE(words_of(e.utterance).count(e.props[0]), 0u) << e.utterance;
+    } else if (e.ltl.find(" F G ") != std::string::npos &&
+               e.ltl.find("F & ") != std::string::npos) {
+      ++steps;
+    } else {
+      ++parts;
+    }
+    EXPECT_TRUE(ltl::parse_lbt(e.ltl).ok()) << e.ltl;
+  }
+  EXPECT_GT(alone, 8);
+  EXPECT_GT(parts, 50);
+  EXPECT_GT(steps, 20);
+  for (const auto& e : draw(0.0)) EXPECT_EQ(e.ltl.find("F G "), std::string::npos) << e.ltl;
+  for (const auto& e : draw(0.5, {"visit"})) EXPECT_NE(e.pattern_type, "stay");
+  synth_options bad;
+  bad.stays = -1;
   EXPECT_THROW(synthesizer{bad}, std::invalid_argument);
 }
 

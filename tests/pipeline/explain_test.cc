@@ -234,6 +234,10 @@ TEST(Explain, CompositionalRendering) {
        "eventually be at desk A, and after that visit the kitchen counter exactly twice"},
       {"F(a & F(b & (b U (!b & (!b U F b)))))",
        "eventually be at desk A, and after that visit the kitchen counter at least twice"},
+      {"F G a", "go to desk A and stay there"},
+      {"F(a & F G b) & G !c",
+       "never go to the bookshelf, and (eventually be at desk A, and after that go to the "
+       "kitchen counter and stay there)"},
       {"(a -> F b) & (b -> F c)",
        "(if you are at desk A, then eventually be at the kitchen counter), and (if you are at "
        "the kitchen counter, then eventually be at the bookshelf)"},

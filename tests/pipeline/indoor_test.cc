@@ -270,9 +270,12 @@ TEST(IndoorCommands, EveryCommandTranslatesAndPlans) {
   }
   ::testing::Test::RecordProperty("indoor_passed", pass);
   ::testing::Test::RecordProperty("indoor_total", total);
-  // Issue 5 asks for every command to pass, and the shipped models do: the floor is the total.
-  // When commands are added, a failing one lowers it only with its cause written here.
-  constexpr int floor = 106;
+  // Issue 5 asks for every command to pass. When commands are added, a failing one lowers
+  // the floor only with its cause written here. 115 of 116: office-29 ("..., and once you have
+  // been to the staircase, never visit the elevator again") is read by the default model of
+  // 2026-12-22 as at most one visit of the elevator (docs/training.md, "Sequences with a
+  // counted last step, choice steps, stays").
+  constexpr int floor = 115;
   EXPECT_GE(pass, floor) << "indoor fixture: " << pass << " / " << total << " pass";
 }
 

@@ -47,15 +47,22 @@ struct synth_options {
   double postposed_clauses = 0.0;
   /// Choices as parts of larger commands: the chance that a visit of two or three places in
   /// a conjunction is said as a choice between them ("go to a or b , but never go to c":
-  /// & | F a F b G ! c), and the weight of sequences with a choice for a step ("go to either
-  /// a or b , then go to c": F & | a b F c). 0 draws none and spends no random draw on them,
-  /// so a seed gives the commands it gave before the option existed.
+  /// & | F a F b G ! c), the weight of sequences with a choice for a step ("go to either
+  /// a or b , then go to c": F & | a b F c), and the chance that a sequenced visit inside a
+  /// conjunction is said as such a sequence ("go to a or b , then c , and never go to d").
+  /// 0 draws none and spends no random draw on them, so a seed gives the commands it gave
+  /// before the option existed.
   double choice_parts = 0.0;
   /// Sequences whose last step is counted ("go to a , then b twice": F & a and, from then on,
   /// exactly two visits of b; "then visit b at least three times"): the chance that a
   /// sequenced visit of two places in a conjunction is said that way, and of such a sequence
   /// alone where the connector draw offers one. 0 draws none and spends no random draw on them.
   double counted_steps = 0.0;
+  /// Visits after which the robot stays ("go to a and stay there": F G a, pattern type "stay"):
+  /// the chance that a visit of one place, alone or in a conjunction, and the last step of a
+  /// sequence with a counted step (counted_steps) are said that way. 0 draws none and spends
+  /// no random draw on them.
+  double stays = 0.0;
   /// (pattern_type, n) pairs never to produce, alone or inside a composition. A pair also
   /// excludes every other pair whose formula is the same (visit 1 = lower_restricted 1 = F a).
   std::set<std::pair<std::string, int>> exclude_pattern_n;
