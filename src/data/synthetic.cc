@@ -587,7 +587,7 @@ const char* const k_stay_forms[] = {
 // "S": a sequence of three places, one step of it a choice between two: op 's' chooses first
 // ("go to either a or b , then go to c", F & | a b F c), op 't' last (F & a F | b c); drawn only
 // with synth_options::choice_parts. "Q" (op 'q'): a sequence of two places whose last step is
-// counted, A the first place and B the counted step ("go to a , then b twice", F & a and then
+// counted or a stay, A the first place and B the step ("go to a , then b twice", F & a and then
 // exactly two visits of b); drawn only with synth_options::counted_steps.
 struct connector {
   const char* text;
@@ -1239,6 +1239,14 @@ struct synthesizer::impl {
     return toks;
   }
 
+  /// One of the connectors of need `needs` (and `parts` parts, unless 0), drawn uniformly.
+  static const connector& draw_connector(char needs, int parts, std::mt19937_64& rng) {
+    std::vector<const connector*> forms;
+    for (const auto& f : k_connectors)
+      if (f.needs == needs && (parts == 0 || f.parts == parts)) forms.push_back(&f);
+    return *forms[pick(rng, forms.size())];
+  }
+
   /// Connector `c`'s text with each of its parts a bare place ("go to a or b").
   std::vector<std::string> say_places(const connector& c, const std::vector<std::string>& places,
                                       std::mt19937_64& rng) const {
@@ -1275,20 +1283,20 @@ struct synthesizer::impl {
                        : "F & " + l[0] + " F | " + l[1] + " " + l[2];
   }
 
-  /// The counted last step of a sequence ('Q'): its words ("b twice", "visit b at least three
-  /// times"), its formula (the count of `place` from the moment of the step before) and the
-  /// composition's type name. A bare count is exact, as everywhere in the grammar. None when
-  /// the options allow no count of two or more (or not the sequence of two places).
-  struct counted_step_text {
+  /// The last step of a sequence of two places ('Q'), a counted visit or (a share `stays` of
+  /// them) a stay: its words ("b twice", "visit b at least three times", "go to b and stay
+  /// there"), its formula (the count of `place` from the moment of the step before, or F G b)
+  /// and the composition's type name. A bare count is exact, as everywhere in the grammar. None
+  /// when the options allow no count of two or more (or not the sequence of two places).
+  struct last_step_text {
     std::vector<std::string> body;
     std::string formula, type_name;
   };
-  std::optional<counted_step_text> counted_step(const std::string& place,
+  std::optional<last_step_text> last_step(const std::string& place,
                                                 std::mt19937_64& rng) const {
-    // (a share `stays` of the last steps is a stay instead: "then go to b and stay there")
     if (opts.stays > 0 && chance(rng, opts.stays)) {
       if (!allowed(pattern::sequenced_visit, 2)) return std::nullopt;
-      return counted_step_text{stay(place, rng), stay_formula(place),
+      return last_step_text{stay(place, rng), stay_formula(place),
                                std::string(ltl::pattern_name(pattern::sequenced_visit)) +
                                    "+" + std::string(k_stay_type)};
     }
@@ -1297,7 +1305,7 @@ struct synthesizer::impl {
     const int n = draw_n(p, rng, 0);
     if (n < 2 || !allowed(p, n) || !allowed(pattern::sequenced_visit, 2)) return std::nullopt;
     const auto& g = the_grammar();
-    counted_step_text out;
+    last_step_text out;
     const std::vector<std::string> letters = {place};
     if (chance(rng, 0.5)) {
       out.body = render(p, n, letters, {tag::imp}, rng).tokens;
@@ -1377,7 +1385,7 @@ struct synthesizer::impl {
         std::vector<std::string> pool = opts.letters;
         if (pool.size() < 2) continue;
         const auto letters = draw_letters(2, pool, rng);
-        auto step = counted_step(letters[1], rng);
+        auto step = last_step(letters[1], rng);
         if (!step) continue;
         lifted_example e;
         e.props = letters;
@@ -1488,15 +1496,12 @@ struct synthesizer::impl {
         std::vector<std::string> body;
         std::string formula;
         if (as_counted) {
-          auto step = counted_step(letters[1], rng);
+          auto step = last_step(letters[1], rng);
           if (!step) {
             failed = true;
             break;
           }
-          std::vector<const connector*> forms;
-          for (const auto& f : k_connectors)
-            if (f.needs == 'Q') forms.push_back(&f);
-          body = connect(*forms[pick(rng, forms.size())], {{letters[0]}, step->body}, rng);
+          body = connect(draw_connector('Q', 2, rng), {{letters[0]}, step->body}, rng);
           formula = "F & " + letters[0] + " " + step->formula;
           type_names.push_back(std::move(step->type_name));
         } else if (as_stay) {
@@ -1504,19 +1509,13 @@ struct synthesizer::impl {
           formula = stay_formula(letters[0]);
           type_names.emplace_back(k_stay_type);
         } else if (as_choice_step) {
-          std::vector<const connector*> forms;
-          for (const auto& f : k_connectors)
-            if (f.needs == 'S') forms.push_back(&f);
-          const connector& f = *forms[pick(rng, forms.size())];
+          const connector& f = draw_connector('S', 3, rng);
           body = say_places(f, letters, rng);
           formula = choice_sequence(f, letters);
           type_names.push_back(std::string(ltl::pattern_name(pattern::sequenced_visit)) + "+" +
                                std::string(ltl::pattern_name(pattern::visit)));
         } else if (as_choice) {
-          std::vector<const connector*> forms;
-          for (const auto& f : k_connectors)
-            if (f.needs == 'P' && f.parts == static_cast<int>(k)) forms.push_back(&f);
-          body = say_places(*forms[pick(rng, forms.size())], letters, rng);
+          body = say_places(draw_connector('P', static_cast<int>(k), rng), letters, rng);
         } else {
           // the last part in the form its connector needs
           const char needs = last ? c.needs : 0;
