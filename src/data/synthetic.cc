@@ -250,6 +250,9 @@ const std::vector<pattern_forms>& pattern_table() {
            {tag::imp, 2, any, "(pass|go) through @butlast on (the|your) way to @last"},
            {tag::imp, 2, 2, "<go> $2 , but (go|pass) through $1 first"},
            {tag::imp, 2, 2, "<go> $2 after passing (through)? $1"},
+           // both places named, then which comes first: "go to a and b , but visit b first"
+           {tag::imp, 2, 2, "<go> (both)? ($1 and $2|$2 and $1) , but (<go> $1 first|start "
+                            "with $1|$1 (comes|goes) first)"},
            {tag::decl, 2, any, "@chain:sv_first_you:sv_mid:sv_last"},
            {tag::decl, 2, any, "(your route|the route|your plan) (is|should be) @andp , "
                                "<inorder>"},
@@ -376,6 +379,8 @@ const std::vector<pattern_forms>& pattern_table() {
            {tag::imp, 1, any, "(avoid|stay away from|keep away from|steer clear of|keep out "
                               "of) @and [<always>]"},
            {tag::imp, 1, any, "avoid (going to|visiting|entering) @or [<always>]"},
+           {tag::imp, 1, any, "(keep|continue|keep on) (avoiding|staying away from|steering clear "
+                              "of|keeping away from) @and [<always>]"},
            {tag::neg, 1, any, "(never|do not ever) (<go>|enter|set foot in|go through|pass "
                               "through|pass by|cross) @or"},
            {tag::neg, 1, any, "do not (<go>|enter) @or [<ever>]"},
@@ -436,6 +441,7 @@ const std::vector<pattern_forms>& pattern_table() {
            {tag::imp, 1, any, "<cv> $1 @times"},
            {tag::decl, 1, any, "you <must> <cv> $1 @times"},
            {tag::ell, 1, any, "(exactly|precisely) @times"},
+           {tag::ell, 1, any, "only @times"},
            {tag::imp, 1, any, "<cv> $1 @times , (no more , no less|no more and no fewer|not "
                               "more and not less|neither more nor less|no more and no less)"},
            {tag::imp, 1, any, "<cv> $1 on exactly @occ"},

@@ -271,11 +271,13 @@ TEST(IndoorCommands, EveryCommandTranslatesAndPlans) {
   ::testing::Test::RecordProperty("indoor_passed", pass);
   ::testing::Test::RecordProperty("indoor_total", total);
   // Issue 5 asks for every command to pass. When commands are added, a failing one lowers
-  // the floor only with its cause written here. 115 of 116: office-29 ("..., and once you have
-  // been to the staircase, never visit the elevator again") is read by the default model of
-  // 2026-12-22 as at most one visit of the elevator (docs/training.md, "Sequences with a
-  // counted last step, choice steps, stays").
-  constexpr int floor = 115;
+  // the floor only with its cause written here. 116 of 119 with the default model of
+  // 2026-12-22: office-40 ("go to the elevator and then the classroom, or go to the front
+  // desk") is read as a choice of the last step, house-47 ("..., but visit the table first")
+  // without the order, office-42 ("drop by the front desk, but only once") as a visit; which
+  // commands a fine-tuning gets wrong depends on its draw (docs/training.md, "Sequences with
+  // a counted last step, choice steps, stays").
+  constexpr int floor = 116;
   EXPECT_GE(pass, floor) << "indoor fixture: " << pass << " / " << total << " pass";
 }
 
