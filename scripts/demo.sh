@@ -11,6 +11,7 @@ run() { echo; echo "\$ lang2ltl $(printf "%q " "$@")"; ./build/lang2ltl "$@" || 
 run translate --map examples/lab.json "visit the coffee machine and the printer, but avoid the red chair"
 run plan --map examples/lab.json "visit the coffee machine and the printer, but avoid the red chair"
 run plan --map examples/lab.json "keep visiting the charging dock and the printer" --json
+run translate "go to the bank, then the grocery store twice, and always avoid First Street"
 run translate --map examples/lab.json "go to the chair"
 run patterns --lbt --max-n 2
 run automaton 'G(a -> F b) & F c' --stats --json
