@@ -118,7 +118,11 @@ void print_text(const pipeline::translation& t) {
   if (!t.patterns.empty()) {
     std::cout << "patterns:   ";
     for (const auto& p : t.patterns) std::cout << " " << p;
-    std::cout << " (" << t.pattern_shape << ")\n";
+    // shape "unknown": some top-level clause is no pattern (a sequence with a counted step, a stay)
+    std::cout << " ("
+              << (t.pattern_shape == "unknown" ? "with clauses that are no pattern"
+                                               : t.pattern_shape)
+              << ")\n";
   }
   if (!t.explanation.empty()) std::cout << "read-back:   " << t.explanation << "\n";
   for (const auto& w : t.warnings) std::cout << "warning:     " << w << "\n";
