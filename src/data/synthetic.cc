@@ -1298,13 +1298,12 @@ struct synthesizer::impl {
     std::vector<std::string> body;
     std::string formula, type_name;
   };
-  std::optional<last_step_text> last_step(const std::string& place,
-                                                std::mt19937_64& rng) const {
+  std::optional<last_step_text> last_step(const std::string& place, std::mt19937_64& rng) const {
     if (opts.stays > 0 && chance(rng, opts.stays)) {
       if (!allowed(pattern::sequenced_visit, 2)) return std::nullopt;
       return last_step_text{stay(place, rng), stay_formula(place),
-                               std::string(ltl::pattern_name(pattern::sequenced_visit)) +
-                                   "+" + std::string(k_stay_type)};
+                            std::string(ltl::pattern_name(pattern::sequenced_visit)) + "+" +
+                                std::string(k_stay_type)};
     }
     const pattern p = chance(rng, 0.6) ? pattern::exact_restricted_avoidance
                                        : pattern::lower_restricted_avoidance;
@@ -1446,22 +1445,22 @@ struct synthesizer::impl {
       for (int i = 0; i < parts; ++i) {
         const pattern p = chosen[static_cast<std::size_t>(i)];
         const bool last = i + 1 == parts;
+        // a part of a conjunction in its own words, which may then take another shape: a
+        // choice, a sequence with a counted or a choice step, a stay
+        const bool reshapable =
+            c.op == '&' && c.needs != 'E' && !(last && c.needs) && !avoids_while;
         // a visit said as a choice between two or three places ("go to a or b , but never go
         // to c"), in a conjunction of parts said in the imperative
-        const bool as_choice = p == pattern::visit && c.op == '&' && c.needs != 'E' &&
-                               !(last && c.needs) &&
-                               !avoids_while && opts.choice_parts > 0 &&
+        const bool as_choice = reshapable && p == pattern::visit && opts.choice_parts > 0 &&
                                allowed(pattern::visit, 1) && chance(rng, opts.choice_parts);
         // a sequence of two places with a counted last step ("go to a , then b twice , and
         // always avoid c")
-        const bool as_counted = !as_choice && p == pattern::sequenced_visit && c.op == '&' &&
-                                c.needs != 'E' && !(last && c.needs) && !avoids_while &&
+        const bool as_counted = reshapable && !as_choice && p == pattern::sequenced_visit &&
                                 opts.counted_steps > 0 && chance(rng, opts.counted_steps);
         // a sequence of three places with a choice for a step ("go to a or b , then c , and
         // never go to d")
-        const bool as_choice_step = !as_choice && !as_counted && p == pattern::sequenced_visit &&
-                                    c.op == '&' && c.needs != 'E' && !(last && c.needs) &&
-                                    !avoids_while && opts.choice_parts > 0 &&
+        const bool as_choice_step = reshapable && !as_choice && !as_counted &&
+                                    p == pattern::sequenced_visit && opts.choice_parts > 0 &&
                                     allowed(pattern::visit, 1) && chance(rng, opts.choice_parts);
         const int n = as_choice        ? (chance(rng, 0.75) ? 2 : 3)
                       : as_counted     ? 2
@@ -1469,8 +1468,7 @@ struct synthesizer::impl {
                                        : draw_part_n(p, rng);
         // a visit of one place after which the robot stays there ("go to a and stay there ,
         // but never go to b")
-        const bool as_stay = p == pattern::visit && n == 1 && !as_choice && c.op == '&' &&
-                             c.needs != 'E' && !(last && c.needs) && !avoids_while &&
+        const bool as_stay = reshapable && !as_choice && p == pattern::visit && n == 1 &&
                              opts.stays > 0 && chance(rng, opts.stays);
         const std::size_t k = is_counted(p) ? 1 : static_cast<std::size_t>(n);
         if (n < 0 || pool.size() < k) {
