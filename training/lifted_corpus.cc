@@ -570,6 +570,7 @@ corpus build_corpus(const std::string& data_dir, const corpus_options& o) {
     so.choice_parts = o.synthetic_choice_parts;
     so.counted_steps = o.synthetic_counted_steps;
     so.stays = o.synthetic_stays;
+    so.revisits = o.synthetic_revisits;
     if (o.postposed_clauses) so.postposed_clauses = 0.5;
     data::exclude_held_out(so, c.held);
     data::synthesizer gen(so);

@@ -439,6 +439,7 @@ const std::vector<pattern_forms>& pattern_table() {
        {
            {tag::imp, 1, any, "<cv> $1 (exactly|precisely) @times"},
            {tag::imp, 1, any, "<cv> $1 @times"},
+           {tag::imp, 1, 1, "<cv> $1 (only|just) once"},
            {tag::decl, 1, any, "you <must> <cv> $1 @times"},
            {tag::ell, 1, any, "(exactly|precisely) @times"},
            {tag::ell, 1, any, "only @times"},
@@ -457,6 +458,7 @@ const std::vector<pattern_forms>& pattern_table() {
        {
            {tag::neg, 2, 2, "<every_time> you <go> $1 , (<go> $2 <later>|you <must> <go> $2 "
                              "<later>)"},
+           {tag::neg, 2, 2, "<every_time> you (<go>|<see>) $1 , (you <must>)? <go> $2"},
            {tag::neg, 2, 2, "if you (ever)? <go> $1 , (then)? (you must|make sure to|you have "
                              "to) <go> $2 <later>"},
            {tag::imp, 2, 2, "(<go>|visit) $2 (at some point)? after (each|every) (visit to|time "
@@ -583,6 +585,17 @@ const char* const k_stay_forms[] = {
     "<go> $1 and (stay|remain) put",
     "(stay|remain) at $1 (forever|for good) once you (get|arrive) there",
     "<go> $1 and (park|settle) there",
+};
+
+// The last step of a sequence that comes back to one of its places ($1), said after the
+// sequence; drawn only with synth_options::revisits.
+const char* const k_return_forms[] = {
+    ", (then|and then|and after that|and finally|finally) (come back to|return to|go back to|"
+    "head back to) $1",
+    ", (then|and then|and finally) <go> $1 again",
+    ", (and)? then back to $1",
+    "and then (come back to|return to|go back to) $1",
+    ", (then|and then|and finally) (come|go|head) back to $1 (again)?",
 };
 
 // ---- composition connectors ---------------------------------------------------------------
@@ -1213,6 +1226,10 @@ struct synthesizer::impl {
       e.ltl = stay_formula(letters[0]);
       return e;
     }
+    if (p == pattern::sequenced_visit && (n == 2 || n == 3) && opts.revisits > 0 &&
+        allowed(p, n + 1) && chance(rng, opts.revisits)) {
+      return revisit(letters, rng);
+    }
     auto r = render(p, n, letters, {tag::imp, tag::neg, tag::decl}, rng);
     if (opts.postposed_clauses > 0 && chance(rng, opts.postposed_clauses)) {
       if (auto moved = postpose_opening_clauses(r.tokens); !moved.empty()) r.tokens = std::move(moved);
@@ -1281,6 +1298,29 @@ struct synthesizer::impl {
     return toks;
   }
   static std::string stay_formula(const std::string& place) { return "F G " + place; }
+
+  /// A sequence of `letters` in order that then comes back to one of its places before the
+  /// last ("go to a , then b , then come back to a": F & a F & b F a; "... , then c , and
+  /// finally return to b"), its pattern type "sequenced_visit". The sequence is said in one of
+  /// its imperative forms, the return as a step of its own.
+  lifted_example revisit(const std::vector<std::string>& letters, std::mt19937_64& rng) const {
+    const std::size_t back = letters.size() == 2 || chance(rng, 0.7) ? 0 : 1;
+    const std::vector<std::string> returned = {letters[back]};
+    auto toks = render(pattern::sequenced_visit, static_cast<int>(letters.size()), letters,
+                       {tag::imp}, rng)
+                    .tokens;
+    the_grammar().expand(parse_template(k_return_forms[pick(rng, std::size(k_return_forms))]),
+                         {returned, 0, opts.punctuation}, rng, toks);
+    add_fillers(toks, tag::imp, rng);
+    std::vector<std::string> steps = letters;
+    steps.push_back(letters[back]);
+    lifted_example e;
+    e.pattern_type = std::string(ltl::pattern_name(pattern::sequenced_visit));
+    e.props = steps;
+    e.utterance = join_tokens(toks, opts.punctuation);
+    e.ltl = lbt_of(pattern::sequenced_visit, static_cast<int>(steps.size()), steps);
+    return e;
+  }
 
   /// The formula of a sequence of three places with a choice for a step, connector `c` ('S'):
   /// F & | a b F c when it chooses first (op 's'), F & a F | b c when last.
@@ -1610,6 +1650,8 @@ synthesizer::synthesizer(synth_options options) : impl_(std::make_unique<impl>()
     throw std::invalid_argument("synthetic: counted_steps must lie in [0, 1]");
   if (!(o.stays >= 0 && o.stays <= 1))
     throw std::invalid_argument("synthetic: stays must lie in [0, 1]");
+  if (!(o.revisits >= 0 && o.revisits <= 1))
+    throw std::invalid_argument("synthetic: revisits must lie in [0, 1]");
   if (o.max_parts < 2 || o.max_parts > 3) o.max_parts = std::clamp(o.max_parts, 2, 3);
   for (const auto& [type, n] : o.exclude_pattern_n) {
     const auto p = ltl::pattern_from_name(type);

@@ -481,6 +481,44 @@ TEST(synthetic, a_visit_may_end_in_a_stay) {
   EXPECT_THROW(synthesizer{bad}, std::invalid_argument);
 }
 
+TEST(synthetic, a_sequence_may_come_back_to_a_place) {
+  // synth_options::revisits: a sequence of two or three places that then returns to one of
+  // them before the last ("go to a , then b , then come back to a") is the sequence of its
+  // steps, F & a F & b F a; never at 0, never when the longer sequence is held out.
+  const auto draw = [](double chance, std::set<std::pair<std::string, int>> excluded = {}) {
+    synth_options o;
+    o.revisits = chance;
+    o.exclude_pattern_n = std::move(excluded);
+    return synthesizer(o).generate(6000, 5);
+  };
+  const auto repeats = [](const lifted_example& e) {
+    const std::set<std::string> distinct(e.props.begin(), e.props.end());
+    return e.pattern_type == "sequenced_visit" && distinct.size() < e.props.size();
+  };
+  int back = 0;
+  for (const auto& e : draw(0.5)) {
+    if (!repeats(e)) continue;
+    ++back;
+    const std::size_t n = e.props.size();
+    ASSERT_TRUE(n == 3 || n == 4) << e.utterance;
+    EXPECT_EQ(std::set<std::string>(e.props.begin(), e.props.end()).size(), n - 1) << e.utterance;
+    EXPECT_NE(e.props[n - 1], e.props[n - 2]) << e.utterance;
+    EXPECT_EQ(e.ltl, expected_lbt(e)) << e.utterance;
+    // the place comes back in the words: its letter is said at least twice
+    std::istringstream in(e.utterance);
+    int said = 0;
+    for (std::string w; in >> w;) said += w == e.props[n - 1];
+    EXPECT_GE(said, 2) << e.utterance;
+  }
+  EXPECT_GT(back, 30);
+  for (const auto& e : draw(0.0)) EXPECT_FALSE(repeats(e)) << e.utterance;
+  for (const auto& e : draw(0.5, {{"sequenced_visit", 3}, {"sequenced_visit", 4}}))
+    EXPECT_FALSE(repeats(e)) << e.utterance;
+  synth_options bad;
+  bad.revisits = 2;
+  EXPECT_THROW(synthesizer{bad}, std::invalid_argument);
+}
+
 TEST(synthetic, opening_clauses_can_come_last_with_the_same_formula) {
   // synth_options::postposed_clauses: at 1 every form that opens with a clause ("as soon as you
   // reach a , go to b") has it last instead

@@ -63,6 +63,11 @@ struct synth_options {
   /// sequence with a counted step (counted_steps) are said that way. 0 draws none and spends
   /// no random draw on them.
   double stays = 0.0;
+  /// Sequences that come back to a place ("go to a , then b , then come back to a": F & a F &
+  /// b F a): the chance that a sequenced visit of two or three places alone is said with a
+  /// last step back to one of its earlier places. 0 draws none and spends no random draw on
+  /// them.
+  double revisits = 0.0;
   /// (pattern_type, n) pairs never to produce, alone or inside a composition. A pair also
   /// excludes every other pair whose formula is the same (visit 1 = lower_restricted 1 = F a).
   std::set<std::pair<std::string, int>> exclude_pattern_n;
