@@ -380,7 +380,8 @@ int main(int argc, char** argv) {
     }
     if (what == "evalfile" && argc >= 4) {
       // evalfile MODEL FILE [BEAM] [CHANNEL_WEIGHT...]: FILE has PATTERN<TAB>N<TAB>UTTERANCE<TAB>LTL
-      // lines; one score per channel weight (the translator's default when none is given)
+      // lines (LTL may list readings that all count as right, joined by " || "); one score per
+      // channel weight (the translator's default when none is given)
       auto tr = nlp::load_lifted_translator(argv[2]);
       std::vector<float> weights;
       for (int i = 5; i < argc; ++i) weights.push_back(std::stof(argv[i]));
@@ -397,7 +398,13 @@ int main(int argc, char** argv) {
           if (f.size() < 4) continue;
           auto pred = tr.translate(f[2], {.beam = argc > 4 ? std::stoi(argv[4]) : nlp::decode_options{}.beam,
                                           .channel_weight = weight});
-          const bool good = equivalent(checker, verdicts, pred.ltl, f[3]);
+          bool good = false;
+          for (std::size_t at = 0; !good && at != std::string::npos;) {
+            const std::size_t bar = f[3].find(" || ", at);
+            const std::string gold = f[3].substr(at, bar == std::string::npos ? bar : bar - at);
+            good = equivalent(checker, verdicts, pred.ltl, gold);
+            at = bar == std::string::npos ? bar : bar + 4;
+          }
           ok += good;
           ++n;
           if (!good && std::getenv("L2L_SHOW_ERRORS")) {
@@ -435,6 +442,7 @@ int main(int argc, char** argv) {
         if (k == "choice_parts") { o.synthetic_choice_parts = std::stof(a.substr(eq + 1)); continue; }
         if (k == "counted_steps") { o.synthetic_counted_steps = std::stof(a.substr(eq + 1)); continue; }
         if (k == "stays") { o.synthetic_stays = std::stof(a.substr(eq + 1)); continue; }
+        if (k == "revisits") { o.synthetic_revisits = std::stof(a.substr(eq + 1)); continue; }
         if (k == "short_parts") { o.short_parts = std::stof(a.substr(eq + 1)); continue; }
         if (k == "shared_places") { o.shared_places = std::stof(a.substr(eq + 1)); continue; }
         if (k == "either") { o.either = std::stof(a.substr(eq + 1)); continue; }
