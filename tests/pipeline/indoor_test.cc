@@ -271,14 +271,15 @@ TEST(IndoorCommands, EveryCommandTranslatesAndPlans) {
   ::testing::Test::RecordProperty("indoor_passed", pass);
   ::testing::Test::RecordProperty("indoor_total", total);
   // Issue 5 asks for every command to pass. When commands are added, a failing one lowers
-  // the floor only with its cause written here. 118 of 123 with the default model of
+  // the floor only with its cause written here. 119 of 123 with the default model of
   // 2026-12-25: office-40 ("go to the elevator and then the classroom, or go to the front
   // desk") is read as a choice of the last step, house-47 ("..., but visit the table first")
-  // without the order, office-42 ("drop by the front desk, but only once") as a visit, lab-33
-  // and house-48 (a sequence that comes back to its first place) without the return; which
+  // without the order, office-42 ("drop by the front desk, but only once") as a visit, house-48
+  // ("go to the couch, then the table, then the door, and finally return to the couch")
+  // without the return; which
   // commands a fine-tuning gets wrong depends on its draw (docs/training.md, "Sequences that
   // come back to a place").
-  constexpr int floor = 118;
+  constexpr int floor = 119;
   EXPECT_GE(pass, floor) << "indoor fixture: " << pass << " / " << total << " pass";
 }
 
