@@ -4,6 +4,7 @@
 // English nesting would be ambiguous. Rules and examples: docs/explanations.md.
 #include "lang2ltl/pipeline/explain.hh"
 
+#include <algorithm>
 #include <cctype>
 #include <string_view>
 #include <vector>
@@ -77,6 +78,34 @@ std::string bracket(std::string text) {
 class renderer {
  public:
   explicit renderer(const explain_options& o) : o_(o) {}
+
+  /// A sequence of places that comes back to one of them, F (a & F (b & F a)): "visit A, then
+  /// B, then A again" (the pattern recognizer reads sequences of distinct places only). Empty
+  /// for any other formula.
+  std::string returning_sequence(formula f) const {
+    std::vector<formula> steps;
+    for (formula g = f; g.is(op::F);) {
+      if (g[0].is_ap()) {
+        steps.push_back(g[0]);
+        break;
+      }
+      if (!g[0].is(op::And) || g[0].children().size() != 2 || !g[0][0].is_ap() ||
+          !g[0][1].is(op::F))
+        return {};
+      steps.push_back(g[0][0]);
+      g = g[0][1];
+    }
+    if (steps.empty() || !steps.back().is_ap()) return {};
+    std::string out;
+    bool repeats = false;
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+      const bool again = std::find(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(i),
+                                   steps[i]) != steps.begin() + static_cast<std::ptrdiff_t>(i);
+      repeats = repeats || again;
+      out += (i == 0 ? "visit " : ", then ") + name(steps[i]) + (again ? " again" : "");
+    }
+    return repeats ? out : std::string();
+  }
 
   std::string name(formula p) const {
     std::string n;
@@ -185,6 +214,8 @@ class renderer {
           return "eventually " + clause(f[0]);
         if (f[0].is(op::G) && f[0][0].is_ap())
           return "go to " + name(f[0][0]) + " and stay there";
+        if (const std::string back = returning_sequence(f); !back.empty())
+          return back;
         // a step of a sequence followed by a pattern that is not a plain visit: "eventually be
         // at A, and after that visit B exactly twice" (F (a & L2(b)) counts from where a holds)
         if (f[0].is(op::And) && f[0].children().size() == 2 && f[0][0].is_boolean() &&

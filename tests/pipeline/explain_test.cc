@@ -235,6 +235,10 @@ TEST(Explain, CompositionalRendering) {
       {"F(a & F(b & (b U (!b & (!b U F b)))))",
        "eventually be at desk A, and after that visit the kitchen counter at least twice"},
       {"F G a", "go to desk A and stay there"},
+      {"F(a & F(b & F a))", "visit desk A, then the kitchen counter, then desk A again"},
+      {"F(a & F(b & F(c & F b)))",
+       "visit desk A, then the kitchen counter, then the bookshelf, then the kitchen counter "
+       "again"},
       {"F(a & F G b) & G !c",
        "never go to the bookshelf, and (eventually be at desk A, and after that go to the "
        "kitchen counter and stay there)"},
