@@ -19,6 +19,7 @@
 #include "lang2ltl/ltl/recognize.hh"
 #include "lang2ltl/ltl/substitute.hh"
 #include "lang2ltl/model/weights.hh"
+#include "lang2ltl/nlp/negation.hh"
 #include "lang2ltl/nlp/tokenizer.hh"
 #include "lang2ltl/pipeline/explain.hh"
 
@@ -346,6 +347,17 @@ void pipeline::ground_formula(translation& t, const prepared_map* map) const {
                          likelihood + "); confirm before acting");
     break;
   }
+
+  // 8. A reading that only forbids places, of a command with no word that forbids anything:
+  // what a misread permission becomes ("you can go to a or b" read as the avoidance of both).
+  // The lifted command is checked, so that no landmark name ("No Frills") counts as a word.
+  const bool only_forbids =
+      !r.parts.empty() && std::all_of(r.parts.begin(), r.parts.end(), [](const auto& part) {
+        return part.p == ltl::pattern::global_avoidance;
+      });
+  if (only_forbids && !nlp::says_negation(t.lifted_command))
+    t.warnings.push_back("the reading only forbids places, but the command has no word of "
+                         "negation or avoidance; confirm before acting");
 }
 
 void pipeline::translate_group(std::span<const request> requests, std::size_t first,

@@ -225,6 +225,34 @@ TEST(Pipeline, AnotherReadingCloseToTheBestIsReportedWithItsReadBack) {
   }
 }
 
+// A reading that only forbids places is questioned exactly when the command has no word of
+// negation or avoidance: an avoidance said with one never is; a permission or a visit is
+// whenever the model reads it as an avoidance, and not otherwise.
+TEST(Pipeline, AReadingThatOnlyForbidsIsQuestionedWhenTheCommandForbidsNothing) {
+  const auto questioned = [](const pl::translation& t) {
+    return std::any_of(t.warnings.begin(), t.warnings.end(), [](const std::string& w) {
+      return w.rfind("the reading only forbids places", 0) == 0;
+    });
+  };
+  const auto only_forbids = [](const pl::translation& t) {
+    return !t.patterns.empty() &&
+           std::all_of(t.patterns.begin(), t.patterns.end(), [](const std::string& p) {
+             return p.rfind("global_avoidance(", 0) == 0;
+           });
+  };
+  const pl::pipeline p(shipped());
+  const auto said = p.translate("never go to the couch or the table", &house());
+  ASSERT_TRUE(said.grounded());
+  EXPECT_TRUE(only_forbids(said)) << said.lifted.ltl;
+  EXPECT_FALSE(questioned(said));
+  for (const char* c : {"you can go to the couch or the table", "you may visit the bookshelf",
+                        "go to the couch and the table", "visit the door"}) {
+    const auto t = p.translate(c, &house());
+    ASSERT_TRUE(t.grounded()) << c;
+    EXPECT_EQ(questioned(t), only_forbids(t)) << c << ": " << t.lifted.ltl;
+  }
+}
+
 // A command read clause by clause says so: the clauses, the sentence's own reading read back
 // in a warning, and both in the JSON answer.
 // (which of the candidates the shipped default reads clause by clause depends on its training
