@@ -11,14 +11,14 @@ namespace {
 
 // Whole words.
 constexpr std::array<std::string_view, 22> k_words = {
-    "not",  "never",  "no",     "nor",   "neither", "none",  "nowhere", "nothing",
-    "without", "cannot", "away", "out",  "off",     "clear", "except",  "but",
-    "other", "bar",   "barred", "ban",   "unless",  "t"};
+    "not",     "never",  "no",     "nor", "neither", "none",  "nowhere", "nothing",
+    "without", "cannot", "away",   "out", "off",     "clear", "except",  "but",
+    "other",   "bar",    "barred", "ban", "unless",  "t"};
 // Beginnings of words ("avoid" covers avoids, avoiding, avoidance).
 constexpr std::array<std::string_view, 18> k_stems = {
-    "avoid",  "forbid",  "forbad",  "prohibit", "banned", "restrict", "illegal", "skip",
-    "bypass", "evad",    "shun",    "dodg",     "exclud", "refrain",  "abstain", "steer",
-    "disallow", "prevent"};
+    "avoid",   "forbid",  "forbad",  "prohibit", "banned",   "restrict",
+    "illegal", "skip",    "bypass",  "evad",     "shun",     "dodg",
+    "exclud",  "refrain", "abstain", "steer",    "disallow", "prevent"};
 
 }  // namespace
 
@@ -26,9 +26,11 @@ bool says_negation(std::string_view command) {
   std::string word;
   auto is_cue = [](const std::string& w) {
     for (auto x : k_words)
-      if (w == x) return true;
+      if (w == x)
+        return true;
     for (auto s : k_stems)
-      if (w.starts_with(s)) return true;
+      if (w.starts_with(s))
+        return true;
     return false;
   };
   for (std::size_t i = 0; i <= command.size(); ++i) {
@@ -38,7 +40,8 @@ bool says_negation(std::string_view command) {
       continue;
     }
     // "don't", "can't", "mustn't": the apostrophe's "t" is a word of its own
-    if (!word.empty() && is_cue(word)) return true;
+    if (!word.empty() && is_cue(word))
+      return true;
     word.clear();
   }
   return false;

@@ -351,8 +351,11 @@ void pipeline::ground_formula(translation& t, const prepared_map* map) const {
   // 8. A reading that only forbids places, of a command with no word that forbids anything:
   // what a misread permission becomes ("you can go to a or b" read as the avoidance of both).
   // The lifted command is checked, so that no landmark name ("No Frills") counts as a word.
+  // Every top-level operand must be a recognized avoidance (an `unknown` shape lists only the
+  // operands that are patterns).
   const bool only_forbids =
-      !r.parts.empty() && std::all_of(r.parts.begin(), r.parts.end(), [](const auto& part) {
+      r.shape != ltl::recognition::shape_kind::unknown && !r.parts.empty() &&
+      std::all_of(r.parts.begin(), r.parts.end(), [](const auto& part) {
         return part.p == ltl::pattern::global_avoidance;
       });
   if (only_forbids && !nlp::says_negation(t.lifted_command))

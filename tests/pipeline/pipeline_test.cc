@@ -235,7 +235,7 @@ TEST(Pipeline, AReadingThatOnlyForbidsIsQuestionedWhenTheCommandForbidsNothing) 
     });
   };
   const auto only_forbids = [](const pl::translation& t) {
-    return !t.patterns.empty() &&
+    return t.pattern_shape != "unknown" && !t.patterns.empty() &&
            std::all_of(t.patterns.begin(), t.patterns.end(), [](const std::string& p) {
              return p.rfind("global_avoidance(", 0) == 0;
            });
