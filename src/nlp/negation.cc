@@ -9,7 +9,7 @@
 namespace lang2ltl::nlp {
 namespace {
 
-// Whole words.
+// Whole words ("t": "don't", "can't" and "mustn't" end in a word of their own).
 constexpr std::array<std::string_view, 22> k_words = {
     "not",     "never",  "no",     "nor", "neither", "none",  "nowhere", "nothing",
     "without", "cannot", "away",   "out", "off",     "clear", "except",  "but",
@@ -39,7 +39,6 @@ bool says_negation(std::string_view command) {
       word += static_cast<char>(std::tolower(c));
       continue;
     }
-    // "don't", "can't", "mustn't": the apostrophe's "t" is a word of its own
     if (!word.empty() && is_cue(word))
       return true;
     word.clear();

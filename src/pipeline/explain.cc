@@ -95,14 +95,12 @@ class renderer {
       steps.push_back(g[0][0]);
       g = g[0][1];
     }
-    if (steps.empty() || !steps.back().is_ap()) return {};
     std::string out;
     bool repeats = false;
-    for (std::size_t i = 0; i < steps.size(); ++i) {
-      const bool again = std::find(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(i),
-                                   steps[i]) != steps.begin() + static_cast<std::ptrdiff_t>(i);
+    for (auto step = steps.begin(); step != steps.end(); ++step) {
+      const bool again = std::find(steps.begin(), step, *step) != step;
       repeats = repeats || again;
-      out += (i == 0 ? "visit " : ", then ") + name(steps[i]) + (again ? " again" : "");
+      out += (step == steps.begin() ? "visit " : ", then ") + name(*step) + (again ? " again" : "");
     }
     return repeats ? out : std::string();
   }
