@@ -47,6 +47,7 @@ struct data_args {
   double counted_steps = 0;
   double stays = 0;
   double revisits = 0;
+  double afterthoughts = 0;
   int max_props = 5;
   int max_count = 12;
   bool punct = false;
@@ -217,6 +218,7 @@ data::synth_options synth_options_of(const data_args& a) {
   o.counted_steps = a.counted_steps;
   o.stays = a.stays;
   o.revisits = a.revisits;
+  o.afterthoughts = a.afterthoughts;
   o.max_props = a.max_props;
   o.max_count = a.max_count;
   o.punctuation = a.punct;
@@ -259,6 +261,9 @@ int run_synth(const data_args& a) {
   }
   if (a.revisits < 0 || a.revisits > 1) {
     throw usage_error("data synth: --revisits must lie in [0, 1]");
+  }
+  if (a.afterthoughts < 0 || a.afterthoughts > 1) {
+    throw usage_error("data synth: --afterthoughts must lie in [0, 1]");
   }
   data::synthesizer gen(synth_options_of(a));
   const auto rows = gen.generate(a.n, a.seed);
@@ -429,6 +434,9 @@ command add_data(CLI::App& root) {
   synth->add_option("--revisits", a->revisits,
                     "chance that a sequence of two or three places alone comes back to one of "
                     "them (\"go to a , then b , then come back to a\"), 0..1 (default 0)");
+  synth->add_option("--afterthoughts", a->afterthoughts,
+                    "chance that an order or a count is said after the places (\"go to a and b "
+                    ", but visit b first\", \"go to a , but only once\"), 0..1 (default 0)");
   synth->add_option("--max-props", a->max_props, "most propositions of list patterns (default 5)");
   synth->add_option("--max-count", a->max_count,
                     "largest visit count of restricted avoidances (default 12)");

@@ -24,7 +24,7 @@ struct train_args {
   int synthetic = 10000, min_type = 120, validation = 0;
   float short_parts = 0, shared_places = 0, either = 0, open_bias = 0,
         reused_places = static_cast<float>(data::synth_options{}.reused_places),
-        choice_parts = 0, counted_steps = 0, stays = 0, revisits = 0;
+        choice_parts = 0, counted_steps = 0, stays = 0, revisits = 0, afterthoughts = 0;
   std::string vectors, init;
   std::vector<std::string> validation_types, extra;
   int init_member = 0;
@@ -94,6 +94,10 @@ command add_train(CLI::App& root) {
   lifted->add_option("--revisits", args->revisits,
                      "chance that a grammar sequence of two or three places comes back to one of "
                      "them (\"go to a , then b , then come back to a\": F & a F & b F a)")
+      ->check(CLI::Range(0.0, 1.0));
+  lifted->add_option("--afterthoughts", args->afterthoughts,
+                     "chance that a grammar order or count is said after the places (\"go to a "
+                     "and b , but visit b first\", \"go to a , but only once\")")
       ->check(CLI::Range(0.0, 1.0));
   lifted->add_flag("--clause-lists", args->clause_lists,
                    "also vary the number of places of rows that name one place per clause (\"go to "
@@ -201,6 +205,7 @@ command add_train(CLI::App& root) {
     o.synthetic_counted_steps = args->counted_steps;
     o.synthetic_stays = args->stays;
     o.synthetic_revisits = args->revisits;
+    o.synthetic_afterthoughts = args->afterthoughts;
     o.clause_lists = args->clause_lists;
     o.period_lists = args->period_lists;
     o.postposed_clauses = args->postposed_clauses;

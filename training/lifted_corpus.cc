@@ -571,6 +571,7 @@ corpus build_corpus(const std::string& data_dir, const corpus_options& o) {
     so.counted_steps = o.synthetic_counted_steps;
     so.stays = o.synthetic_stays;
     so.revisits = o.synthetic_revisits;
+    so.afterthoughts = o.synthetic_afterthoughts;
     if (o.postposed_clauses) so.postposed_clauses = 0.5;
     data::exclude_held_out(so, c.held);
     data::synthesizer gen(so);

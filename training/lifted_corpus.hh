@@ -73,6 +73,7 @@ struct corpus_options {
   double synthetic_counted_steps = 0.0;  ///< data::synth_options::counted_steps
   double synthetic_stays = 0.0;          ///< data::synth_options::stays
   double synthetic_revisits = 0.0;       ///< data::synth_options::revisits
+  double synthetic_afterthoughts = 0.0;  ///< data::synth_options::afterthoughts
   /// Human rows of a pattern type with few rows are repeated until the type has at least this
   /// many examples per epoch (0: no upsampling beyond human_repeat).
   int min_type_examples = 0;

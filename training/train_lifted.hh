@@ -65,6 +65,8 @@ struct train_options {
   float synthetic_stays = 0.0f;
   /// sequences that come back to a place (data::synth_options::revisits)
   float synthetic_revisits = 0.0f;
+  /// orders and counts said after the places (data::synth_options::afterthoughts)
+  float synthetic_afterthoughts = 0.0f;
   int min_type_examples = 120;   ///< upsample rare pattern types to this many examples per epoch
   /// Distinct human training sentences held out as a validation set (scored after every epoch,
   /// equivalence verdicts; never trained on). 0: none.

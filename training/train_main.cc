@@ -443,6 +443,7 @@ int main(int argc, char** argv) {
         if (k == "counted_steps") { o.synthetic_counted_steps = std::stof(a.substr(eq + 1)); continue; }
         if (k == "stays") { o.synthetic_stays = std::stof(a.substr(eq + 1)); continue; }
         if (k == "revisits") { o.synthetic_revisits = std::stof(a.substr(eq + 1)); continue; }
+        if (k == "afterthoughts") { o.synthetic_afterthoughts = std::stof(a.substr(eq + 1)); continue; }
         if (k == "short_parts") { o.short_parts = std::stof(a.substr(eq + 1)); continue; }
         if (k == "shared_places") { o.shared_places = std::stof(a.substr(eq + 1)); continue; }
         if (k == "either") { o.either = std::stof(a.substr(eq + 1)); continue; }

@@ -328,6 +328,7 @@ int train_lifted(const train_options& o, std::ostream& log) {
   co.synthetic_counted_steps = o.synthetic_counted_steps;
   co.synthetic_stays = o.synthetic_stays;
   co.synthetic_revisits = o.synthetic_revisits;
+  co.synthetic_afterthoughts = o.synthetic_afterthoughts;
   co.min_type_examples = o.min_type_examples;
   co.validation = o.validation;
   co.validation_types = o.validation_types;
@@ -484,6 +485,8 @@ int train_lifted(const train_options& o, std::ostream& log) {
   if (o.synthetic_stays > 0) meta["synthetic_stays"] = std::to_string(o.synthetic_stays);
   if (o.synthetic_revisits > 0)
     meta["synthetic_revisits"] = std::to_string(o.synthetic_revisits);
+  if (o.synthetic_afterthoughts > 0)
+    meta["synthetic_afterthoughts"] = std::to_string(o.synthetic_afterthoughts);
   meta["min_type_examples"] = std::to_string(o.min_type_examples);
   meta["validation"] = std::to_string(corp.validation.size());
   return meta;

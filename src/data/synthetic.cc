@@ -150,7 +150,10 @@ gnode parse_template(std::string_view s) { return template_parser(s).parse(); }
 /// subordinate clause); `decl` a full sentence ("note that X"); `ger` a gerund phrase (after
 /// "while"); `wout` a phrase after "without"; `ell` a count that leaves out its place, said
 /// of the place the first part names ("visit a at least twice , but at most four times").
-enum class tag : std::uint8_t { imp, neg, decl, ger, wout, ell };
+// Forms by their kind of sentence: imperative, negated, declarative, gerund ("visiting a"),
+// after "without", elliptical (a count alone: "at least twice") and afterthoughts (an order
+// or a count said after the places, drawn only with synth_options::afterthoughts).
+enum class tag : std::uint8_t { imp, neg, decl, ger, wout, ell, aft };
 
 struct form_spec {
   tag t;
@@ -256,6 +259,19 @@ const std::vector<pattern_forms>& pattern_table() {
            {tag::decl, 2, any, "@chain:sv_first_you:sv_mid:sv_last"},
            {tag::decl, 2, any, "(your route|the route|your plan) (is|should be) @andp , "
                                "<inorder>"},
+           // the order said after both places (synth_options::afterthoughts)
+           {tag::aft, 2, 2, "<go> (both)? ($1 and $2|$2 and $1) , but (<go>|visit) $1 (first|"
+                            "before $2)"},
+           {tag::aft, 2, 2, "<go> ($1 and $2|$2 and $1) , (but|with)? $1 first"},
+           {tag::aft, 2, 2, "<go> ($1 and $2|$2 and $1) , (but|and)? (make sure|be sure) (to "
+                            "<go> $1 first|that $1 comes first|you <go> $1 before $2)"},
+           {tag::aft, 2, 2, "<go> ($1 and $2|$2 and $1) , (making sure|so that) $1 (comes|is) "
+                            "first"},
+           {tag::aft, 2, 2, "<go> ($1 and $2|$2 and $1) , but $1 (has to|must|should) (come|be) "
+                            "first"},
+           {tag::aft, 2, 2, "<go> ($1 and $2|$2 and $1) , but (<go>|visit) $2 (last|second|after "
+                            "$1)"},
+           {tag::aft, 2, 2, "<go> ($1 and $2|$2 and $1) , (starting|beginning) (with|at) $1"},
        }},
       {pattern::ordered_visit,
        {
@@ -283,6 +299,12 @@ const std::vector<pattern_forms>& pattern_table() {
                                "@butlast (in that order|in this order|in order) , (never|"
                                "without) (visiting|entering) (one|any of them) (before|ahead of) "
                                "the one (preceding|before) it"},
+           // the order said after both places (synth_options::afterthoughts)
+           {tag::aft, 2, 2, "<go> ($1 and $2|$2 and $1) , but (do not|never) <go> $2 (before|"
+                            "until) (you have <gone>|you <go>|<going>)? $1"},
+           {tag::aft, 2, 2, "<go> ($1 and $2|$2 and $1) , but not $2 (before|until) $1"},
+           {tag::aft, 2, 2, "<go> ($1 and $2|$2 and $1) , (and|but) (do not|never) (reach|enter) "
+                            "$2 ahead of $1"},
        }},
       {pattern::strictly_ordered_visit,
        {
@@ -434,6 +456,10 @@ const std::vector<pattern_forms>& pattern_table() {
                                "@times"},
            {tag::ell, 1, any, "(at least|no fewer than|not less than|a minimum of) @times"},
            {tag::ell, 1, any, "@times or more"},
+           // the count said after the visit (synth_options::afterthoughts)
+           {tag::aft, 1, any, "<cv> $1 , (but|and)? (at least|no fewer than|not less than|a "
+                              "minimum of) @times"},
+           {tag::aft, 1, any, "<cv> $1 , (and|but) (do it|do so|go there)? @times or more"},
        }},
       {pattern::exact_restricted_avoidance,
        {
@@ -453,6 +479,12 @@ const std::vector<pattern_forms>& pattern_table() {
                                "exactly @num"},
            {tag::imp, 1, any, "<cv> $1 @times and (then)? (never again|not again|not any more "
                               "times)"},
+           // the count said after the visit (synth_options::afterthoughts)
+           {tag::aft, 1, any, "<cv> $1 , (but|and)? (only|just|exactly|precisely) @times"},
+           {tag::aft, 1, any, "<cv> $1 , but (no more and no fewer than|not more and not less "
+                              "than) @times"},
+           {tag::aft, 1, any, "<cv> $1 , (but|and) (do it|do so|go there)? (only|exactly) "
+                              "@times"},
        }},
       {pattern::delayed_reaction,
        {
@@ -829,6 +861,7 @@ class grammar {
       case tag::imp: return imp_wrappers_;
       case tag::neg: return neg_wrappers_;
       case tag::decl: return decl_wrappers_;
+      case tag::aft: return imp_wrappers_;
       default: return none;
     }
   }
@@ -1172,6 +1205,16 @@ struct synthesizer::impl {
     return r;
   }
 
+  /// Whether a pattern instance is said as an afterthought form (tag::aft): a share
+  /// synth_options::afterthoughts of the instances of patterns that have one for their size.
+  /// Spends no random draw when the option is 0 or the pattern has none.
+  bool afterthought(pattern p, int n, std::size_t places, std::mt19937_64& rng) const {
+    if (opts.afterthoughts <= 0) return false;
+    const int k = is_counted(p) ? n : static_cast<int>(places);
+    if (the_grammar().eligible(p, k, {tag::aft}).empty()) return false;
+    return chance(rng, opts.afterthoughts);
+  }
+
   static std::vector<std::string> props_of(pattern p, int n,
                                            const std::vector<std::string>& letters) {
     if (is_counted(p)) return std::vector<std::string>(static_cast<std::size_t>(n), letters[0]);
@@ -1230,7 +1273,9 @@ struct synthesizer::impl {
         allowed(p, n + 1) && chance(rng, opts.revisits)) {
       return revisit(letters, rng);
     }
-    auto r = render(p, n, letters, {tag::imp, tag::neg, tag::decl}, rng);
+    auto r = afterthought(p, n, letters.size(), rng)
+                 ? render(p, n, letters, {tag::aft}, rng)
+                 : render(p, n, letters, {tag::imp, tag::neg, tag::decl}, rng);
     if (opts.postposed_clauses > 0 && chance(rng, opts.postposed_clauses)) {
       if (auto moved = postpose_opening_clauses(r.tokens); !moved.empty()) r.tokens = std::move(moved);
     }
@@ -1566,7 +1611,9 @@ struct synthesizer::impl {
           body = needs == 'G'   ? render(p, n, letters, {tag::ger}, rng).tokens
                  : needs == 'W' ? render(p, n, letters, {tag::wout}, rng).tokens
                  : needs == 'E' ? render(p, n, letters, {tag::ell}, rng).tokens
-                                : render(p, n, letters, {tag::imp, tag::neg, tag::decl}, rng).tokens;
+                 : afterthought(p, n, letters.size(), rng)
+                     ? render(p, n, letters, {tag::aft}, rng).tokens
+                     : render(p, n, letters, {tag::imp, tag::neg, tag::decl}, rng).tokens;
         }
         bodies.push_back(std::move(body));
         part_letters.push_back(letters);
@@ -1652,6 +1699,8 @@ synthesizer::synthesizer(synth_options options) : impl_(std::make_unique<impl>()
     throw std::invalid_argument("synthetic: stays must lie in [0, 1]");
   if (!(o.revisits >= 0 && o.revisits <= 1))
     throw std::invalid_argument("synthetic: revisits must lie in [0, 1]");
+  if (!(o.afterthoughts >= 0 && o.afterthoughts <= 1))
+    throw std::invalid_argument("synthetic: afterthoughts must lie in [0, 1]");
   if (o.max_parts < 2 || o.max_parts > 3) o.max_parts = std::clamp(o.max_parts, 2, 3);
   for (const auto& [type, n] : o.exclude_pattern_n) {
     const auto p = ltl::pattern_from_name(type);

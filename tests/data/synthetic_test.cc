@@ -519,6 +519,62 @@ TEST(synthetic, a_sequence_may_come_back_to_a_place) {
   EXPECT_THROW(synthesizer{bad}, std::invalid_argument);
 }
 
+TEST(synthetic, an_order_or_a_count_may_be_said_after_the_places) {
+  // synth_options::afterthoughts: "go to a and b , but visit b first" is the sequence that
+  // starts at b, "visit a , but only once" the exact count; the formula is the pattern's
+  // own, the afterthought comes after a comma, and the order's first place is named in it.
+  const auto draw = [](double chance) {
+    synth_options o;
+    o.afterthoughts = chance;
+    o.punctuation = true;
+    o.fillers = false;
+    o.max_props = 2;
+    o.letters = {"b", "c", "d", "h"};  // not "a", a word of the forms ("a minimum of")
+    o.only_types = {"sequenced_visit", "ordered_visit", "exact_restricted_avoidance",
+                    "lower_restricted_avoidance"};
+    return synthesizer(o).generate(3000, 9);
+  };
+  // the words after the first comma
+  const auto tail = [](const lifted_example& e) {
+    const auto comma = e.utterance.find(", ");
+    return comma == std::string::npos ? std::string() : e.utterance.substr(comma + 2);
+  };
+  const auto has_word = [](const std::string& text, const std::string& word) {
+    std::istringstream in(text);
+    for (std::string w; in >> w;)
+      if (w == word) return true;
+    return false;
+  };
+  int orders = 0, counts = 0;
+  for (const auto& e : draw(1.0)) {
+    EXPECT_EQ(e.ltl, expected_lbt(e)) << e.utterance;
+    if (e.props.size() == 2 &&
+        (e.pattern_type == "sequenced_visit" || e.pattern_type == "ordered_visit")) {
+      ++orders;
+      // both places before the comma, the earlier one again after it
+      EXPECT_TRUE(has_word(tail(e), e.props[0]) || has_word(tail(e), e.props[1]))
+          << e.utterance;
+      EXPECT_FALSE(tail(e).empty()) << e.utterance;
+    } else if (e.pattern_type == "exact_restricted_avoidance" ||
+               e.pattern_type == "lower_restricted_avoidance") {
+      ++counts;
+      EXPECT_FALSE(tail(e).empty()) << e.utterance;
+      EXPECT_FALSE(has_word(tail(e), e.props[0])) << e.utterance;  // the count, not the place
+    }
+  }
+  EXPECT_GT(orders, 300);
+  EXPECT_GT(counts, 300);
+  // at 0 the counts keep their place and their number in one clause
+  int postposed = 0;
+  for (const auto& e : draw(0.0))
+    if (e.pattern_type == "lower_restricted_avoidance" && e.utterance.find(", ") != std::string::npos)
+      ++postposed;
+  EXPECT_EQ(postposed, 0);
+  synth_options bad;
+  bad.afterthoughts = 1.5;
+  EXPECT_THROW(synthesizer{bad}, std::invalid_argument);
+}
+
 TEST(synthetic, opening_clauses_can_come_last_with_the_same_formula) {
   // synth_options::postposed_clauses: at 1 every form that opens with a clause ("as soon as you
   // reach a , go to b") has it last instead

@@ -68,6 +68,12 @@ struct synth_options {
   /// last step back to one of its earlier places. 0 draws none and spends no random draw on
   /// them.
   double revisits = 0.0;
+  /// An order or a count said after the places ("go to a and b , but visit b first": F & b F
+  /// a; "go to a and b , but never go to b before a"; "go to a , but only once"; "visit a ,
+  /// and at least three times"): the chance that a sequenced or ordered visit of two places,
+  /// or an exact or lower-bounded count, alone or as a part of a composition, is said in one of
+  /// those forms. 0 draws none and spends no random draw on them.
+  double afterthoughts = 0.0;
   /// (pattern_type, n) pairs never to produce, alone or inside a composition. A pair also
   /// excludes every other pair whose formula is the same (visit 1 = lower_restricted 1 = F a).
   std::set<std::pair<std::string, int>> exclude_pattern_n;
