@@ -299,12 +299,6 @@ const std::vector<pattern_forms>& pattern_table() {
                                "@butlast (in that order|in this order|in order) , (never|"
                                "without) (visiting|entering) (one|any of them) (before|ahead of) "
                                "the one (preceding|before) it"},
-           // the order said after both places (synth_options::afterthoughts)
-           {tag::aft, 2, 2, "<go> ($1 and $2|$2 and $1) , but (do not|never) <go> $2 (before|"
-                            "until) (you have <gone>|you <go>|<going>)? $1"},
-           {tag::aft, 2, 2, "<go> ($1 and $2|$2 and $1) , but not $2 (before|until) $1"},
-           {tag::aft, 2, 2, "<go> ($1 and $2|$2 and $1) , (and|but) (do not|never) (reach|enter) "
-                            "$2 ahead of $1"},
        }},
       {pattern::strictly_ordered_visit,
        {
@@ -440,6 +434,12 @@ const std::vector<pattern_forms>& pattern_table() {
            {tag::ell, 1, any, "(at most|no more than|not more than|up to|a maximum of) @times"},
            {tag::ell, 1, any, "(never|not) more than @times"},
            {tag::ell, 1, any, "@times (at the most|tops|or fewer)"},
+           // a limit said after a permission (synth_options::afterthoughts): no visit is
+           // asked for, unlike "visit a , but at most twice" (& F a and the limit)
+           {tag::aft, 1, any, "(you (may|can)|feel free to) <cv> $1 , but (no more than|at most|"
+                              "not more than|never more than) @times"},
+           {tag::aft, 1, any, "<cv> $1 (as often as you like|if you want|if you like) , but (no "
+                              "more than|at most|not more than) @times"},
        }},
       {pattern::lower_restricted_avoidance,
        {
@@ -1269,6 +1269,10 @@ struct synthesizer::impl {
       e.ltl = stay_formula(letters[0]);
       return e;
     }
+    if (p == pattern::upper_restricted_avoidance && opts.afterthoughts > 0 &&
+        allowed(pattern::visit, 1) && chance(rng, opts.afterthoughts / 2)) {
+      return limited_visit(letters[0], n, rng);
+    }
     if (p == pattern::sequenced_visit && (n == 2 || n == 3) && opts.revisits > 0 &&
         allowed(p, n + 1) && chance(rng, opts.revisits)) {
       return revisit(letters, rng);
@@ -1364,6 +1368,28 @@ struct synthesizer::impl {
     e.props = steps;
     e.utterance = join_tokens(toks, opts.punctuation);
     e.ltl = lbt_of(pattern::sequenced_visit, static_cast<int>(steps.size()), steps);
+    return e;
+  }
+
+  /// A visit of `place` with a limit said after it ("visit a , but at most twice"): the visit
+  /// and the upper bound, & F a and the bound, as the composition "A , but E" reads it (drawn
+  /// with synth_options::afterthoughts, beside the permission forms that ask for no visit:
+  /// "you may visit a , but at most twice").
+  lifted_example limited_visit(const std::string& place, int n, std::mt19937_64& rng) const {
+    const pattern limit = pattern::upper_restricted_avoidance;
+    const std::vector<std::string> letters = {place};
+    std::vector<std::string> toks;
+    the_grammar().expand(parse_template("<cv> $1 , (but|and)"), {letters, 0, opts.punctuation},
+                         rng, toks);
+    const auto bound = render(limit, n, letters, {tag::ell}, rng).tokens;
+    toks.insert(toks.end(), bound.begin(), bound.end());
+    add_fillers(toks, tag::imp, rng);
+    lifted_example e;
+    e.pattern_type = std::string(ltl::pattern_name(pattern::visit)) + "+" +
+                     std::string(ltl::pattern_name(limit));
+    e.props = letters;
+    e.utterance = join_tokens(toks, opts.punctuation);
+    e.ltl = "& " + lbt_of(pattern::visit, 1, letters) + " " + lbt_of(limit, n, letters);
     return e;
   }
 

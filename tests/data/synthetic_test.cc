@@ -521,8 +521,8 @@ TEST(synthetic, a_sequence_may_come_back_to_a_place) {
 
 TEST(synthetic, an_order_or_a_count_may_be_said_after_the_places) {
   // synth_options::afterthoughts: "go to a and b , but visit b first" is the sequence that
-  // starts at b, "visit a , but only once" the exact count; the formula is the pattern's
-  // own, the afterthought comes after a comma, and the order's first place is named in it.
+  // starts at b, "visit a , but only once" the exact count, "visit a , but at most twice" the
+  // visit and the bound; the afterthought comes after a comma and names an order's place.
   const auto draw = [](double chance) {
     synth_options o;
     o.afterthoughts = chance;
@@ -530,8 +530,8 @@ TEST(synthetic, an_order_or_a_count_may_be_said_after_the_places) {
     o.fillers = false;
     o.max_props = 2;
     o.letters = {"b", "c", "d", "h"};  // not "a", a word of the forms ("a minimum of")
-    o.only_types = {"sequenced_visit", "ordered_visit", "exact_restricted_avoidance",
-                    "lower_restricted_avoidance"};
+    o.only_types = {"visit", "sequenced_visit", "exact_restricted_avoidance",
+                    "lower_restricted_avoidance", "upper_restricted_avoidance"};
     return synthesizer(o).generate(3000, 9);
   };
   // the words after the first comma
@@ -545,18 +545,23 @@ TEST(synthetic, an_order_or_a_count_may_be_said_after_the_places) {
       if (w == word) return true;
     return false;
   };
-  int orders = 0, counts = 0;
+  int orders = 0, counts = 0, limited = 0;
   for (const auto& e : draw(1.0)) {
+    if (e.pattern_type == "visit+upper_restricted_avoidance") {
+      // "visit a , but at most twice": the visit and the bound
+      ++limited;
+      EXPECT_TRUE(e.ltl.starts_with("& F " + e.props[0] + " ! F ")) << e.ltl;
+      EXPECT_FALSE(tail(e).empty()) << e.utterance;
+      continue;
+    }
     EXPECT_EQ(e.ltl, expected_lbt(e)) << e.utterance;
-    if (e.props.size() == 2 &&
-        (e.pattern_type == "sequenced_visit" || e.pattern_type == "ordered_visit")) {
+    if (e.props.size() == 2 && e.pattern_type == "sequenced_visit") {
       ++orders;
       // both places before the comma, the earlier one again after it
       EXPECT_TRUE(has_word(tail(e), e.props[0]) || has_word(tail(e), e.props[1]))
           << e.utterance;
       EXPECT_FALSE(tail(e).empty()) << e.utterance;
-    } else if (e.pattern_type == "exact_restricted_avoidance" ||
-               e.pattern_type == "lower_restricted_avoidance") {
+    } else if (e.pattern_type.ends_with("_restricted_avoidance")) {
       ++counts;
       EXPECT_FALSE(tail(e).empty()) << e.utterance;
       EXPECT_FALSE(has_word(tail(e), e.props[0])) << e.utterance;  // the count, not the place
@@ -564,6 +569,7 @@ TEST(synthetic, an_order_or_a_count_may_be_said_after_the_places) {
   }
   EXPECT_GT(orders, 300);
   EXPECT_GT(counts, 300);
+  EXPECT_GT(limited, 50);
   // at 0 the counts keep their place and their number in one clause
   int postposed = 0;
   for (const auto& e : draw(0.0))

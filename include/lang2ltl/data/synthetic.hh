@@ -69,10 +69,11 @@ struct synth_options {
   /// them.
   double revisits = 0.0;
   /// An order or a count said after the places ("go to a and b , but visit b first": F & b F
-  /// a; "go to a and b , but never go to b before a"; "go to a , but only once"; "visit a ,
-  /// and at least three times"): the chance that a sequenced or ordered visit of two places,
-  /// or an exact or lower-bounded count, alone or as a part of a composition, is said in one of
-  /// those forms. 0 draws none and spends no random draw on them.
+  /// a; "go to a , but only once"; "visit a , and at least three times"; "you may visit a , but
+  /// at most twice"): the chance that a sequenced visit of two places or a count, alone or as a
+  /// part of a composition, is said in one of those forms; half that chance for an upper bound
+  /// alone to be said after a visit ("visit a , but at most twice": & F a and the bound). 0
+  /// draws none and spends no random draw on them.
   double afterthoughts = 0.0;
   /// (pattern_type, n) pairs never to produce, alone or inside a composition. A pair also
   /// excludes every other pair whose formula is the same (visit 1 = lower_restricted 1 = F a).
