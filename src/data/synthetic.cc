@@ -1269,6 +1269,10 @@ struct synthesizer::impl {
       e.ltl = stay_formula(letters[0]);
       return e;
     }
+    if (p == pattern::sequenced_visit && n == 2 && opts.afterthoughts > 0 && !pool.empty() &&
+        allowed(pattern::visit, 1) && chance(rng, opts.afterthoughts / 3)) {
+      return sequence_or_visit(letters, draw_letters(1, pool, rng)[0], rng);
+    }
     if (p == pattern::upper_restricted_avoidance && opts.afterthoughts > 0 &&
         allowed(pattern::visit, 1) && chance(rng, opts.afterthoughts / 2)) {
       return limited_visit(letters[0], n, rng);
@@ -1368,6 +1372,41 @@ struct synthesizer::impl {
     e.props = steps;
     e.utterance = join_tokens(toks, opts.punctuation);
     e.ltl = lbt_of(pattern::sequenced_visit, static_cast<int>(steps.size()), steps);
+    return e;
+  }
+
+  /// A sequence of two places or, said after it, a visit of `other` ("go to a and then b , or
+  /// go to c": | F & a F b F c), or the visit first ("go to c , or else go to a and then b");
+  /// drawn with synth_options::afterthoughts. Before, a choice said after a sequence was only
+  /// drawn as a rare composition, and "a and then b , or c" was read as a choice of the last
+  /// step (F & a F | b c).
+  lifted_example sequence_or_visit(const std::vector<std::string>& steps, const std::string& other,
+                                   std::mt19937_64& rng) const {
+    const auto& g = the_grammar();
+    const std::vector<std::string> alone = {other};
+    auto sequence = render(pattern::sequenced_visit, 2, steps, {tag::imp}, rng).tokens;
+    std::vector<std::string> visit;
+    g.expand(parse_template("<go> $1"), {alone, 0, opts.punctuation}, rng, visit);
+    const bool visit_last = chance(rng, 0.7);
+    std::vector<std::string> toks;
+    if (chance(rng, 0.3)) toks.push_back("either");
+    const auto& first = visit_last ? sequence : visit;
+    const auto& second = visit_last ? visit : sequence;
+    toks.insert(toks.end(), first.begin(), first.end());
+    g.expand(parse_template(", or (else|alternatively|instead)?"), {}, rng, toks);
+    toks.insert(toks.end(), second.begin(), second.end());
+    if (visit_last && chance(rng, 0.3)) toks.push_back("instead");
+    add_fillers(toks, tag::imp, rng);
+    const std::string seq = lbt_of(pattern::sequenced_visit, 2, steps);
+    const std::string one = lbt_of(pattern::visit, 1, alone);
+    lifted_example e;
+    const std::string seq_name(ltl::pattern_name(pattern::sequenced_visit));
+    const std::string visit_name(ltl::pattern_name(pattern::visit));
+    e.pattern_type = visit_last ? seq_name + "+" + visit_name : visit_name + "+" + seq_name;
+    e.props = visit_last ? std::vector<std::string>{steps[0], steps[1], other}
+                         : std::vector<std::string>{other, steps[0], steps[1]};
+    e.utterance = join_tokens(toks, opts.punctuation);
+    e.ltl = visit_last ? "| " + seq + " " + one : "| " + one + " " + seq;
     return e;
   }
 

@@ -10,6 +10,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 #include "lang2ltl/data/jsonl.hh"
 #include "lang2ltl/data/splits.hh"
@@ -545,8 +546,22 @@ TEST(synthetic, an_order_or_a_count_may_be_said_after_the_places) {
       if (w == word) return true;
     return false;
   };
-  int orders = 0, counts = 0, limited = 0;
+  int orders = 0, counts = 0, limited = 0, alternatives = 0;
   for (const auto& e : draw(1.0)) {
+    if (e.pattern_type == "sequenced_visit+visit" || e.pattern_type == "visit+sequenced_visit") {
+      // "go to a and then b , or go to c": the sequence or the visit
+      ++alternatives;
+      ASSERT_EQ(e.props.size(), 3u) << e.utterance;
+      const bool visit_last = e.pattern_type == "sequenced_visit+visit";
+      const auto& [s0, s1, other] = visit_last
+                                        ? std::tuple{e.props[0], e.props[1], e.props[2]}
+                                        : std::tuple{e.props[1], e.props[2], e.props[0]};
+      const std::string seq = "F & " + s0 + " F " + s1, one = "F " + other;
+      EXPECT_EQ(e.ltl, visit_last ? "| " + seq + " " + one : "| " + one + " " + seq)
+          << e.utterance;
+      EXPECT_TRUE(has_word(e.utterance, "or")) << e.utterance;
+      continue;
+    }
     if (e.pattern_type == "visit+upper_restricted_avoidance") {
       // "visit a , but at most twice": the visit and the bound
       ++limited;
@@ -570,6 +585,7 @@ TEST(synthetic, an_order_or_a_count_may_be_said_after_the_places) {
   EXPECT_GT(orders, 300);
   EXPECT_GT(counts, 300);
   EXPECT_GT(limited, 50);
+  EXPECT_GT(alternatives, 50);
   // at 0 the counts keep their place and their number in one clause
   int postposed = 0;
   for (const auto& e : draw(0.0))
