@@ -260,17 +260,16 @@ const std::vector<pattern_forms>& pattern_table() {
            {tag::decl, 2, any, "(your route|the route|your plan) (is|should be) @andp , "
                                "<inorder>"},
            // the order said after both places (synth_options::afterthoughts)
-           {tag::aft, 2, 2, "<go> (both)? ($1 and $2|$2 and $1) , but (<go>|visit) $1 (first|"
-                            "before $2)"},
+           // (not "visit b after a", "before b": the human data reads those as ordered visits)
+           {tag::aft, 2, 2, "<go> (both)? ($1 and $2|$2 and $1) , but (<go>|visit) $1 first"},
            {tag::aft, 2, 2, "<go> ($1 and $2|$2 and $1) , (but|with)? $1 first"},
            {tag::aft, 2, 2, "<go> ($1 and $2|$2 and $1) , (but|and)? (make sure|be sure) (to "
-                            "<go> $1 first|that $1 comes first|you <go> $1 before $2)"},
+                            "<go> $1 first|that $1 comes first)"},
            {tag::aft, 2, 2, "<go> ($1 and $2|$2 and $1) , (making sure|so that) $1 (comes|is) "
                             "first"},
            {tag::aft, 2, 2, "<go> ($1 and $2|$2 and $1) , but $1 (has to|must|should) (come|be) "
                             "first"},
-           {tag::aft, 2, 2, "<go> ($1 and $2|$2 and $1) , but (<go>|visit) $2 (last|second|after "
-                            "$1)"},
+           {tag::aft, 2, 2, "<go> ($1 and $2|$2 and $1) , but (<go>|visit) $2 (last|second)"},
            {tag::aft, 2, 2, "<go> ($1 and $2|$2 and $1) , (starting|beginning) (with|at) $1"},
        }},
       {pattern::ordered_visit,
