@@ -271,16 +271,11 @@ TEST(IndoorCommands, EveryCommandTranslatesAndPlans) {
   ::testing::Test::RecordProperty("indoor_passed", pass);
   ::testing::Test::RecordProperty("indoor_total", total);
   // Issue 5 asks for every command to pass. When commands are added, a failing one lowers
-  // the floor only with its cause written here. 121 of 128 with the default model of
-  // 2026-12-25 (lab-35, house-49 and house-50, an order or a count said after the places,
-  // fail too; office-44 and lab-36, written with them, pass): office-40 ("go to the elevator and then the classroom, or go to the front
-  // desk") is read as a choice of the last step, house-47 ("..., but visit the table first")
-  // without the order, office-42 ("drop by the front desk, but only once") as a visit, house-48
-  // ("go to the couch, then the table, then the door, and finally return to the couch")
-  // without the return; which
-  // commands a fine-tuning gets wrong depends on its draw (docs/training.md, "Sequences that
-  // come back to a place").
-  constexpr int floor = 119;
+  // the floor only with its cause written here. 127 of 128 with the default model of
+  // 2026-12-25, twenty-ninth sitting: house-49 ("visit the door and the couch, making sure the
+  // couch comes first") is read in the order said; which commands a fine-tuning gets wrong
+  // depends on its draw (docs/training.md, "Orders and counts said after the places").
+  constexpr int floor = 127;
   EXPECT_GE(pass, floor) << "indoor fixture: " << pass << " / " << total << " pass";
 }
 
