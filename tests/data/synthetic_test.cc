@@ -572,7 +572,7 @@ TEST(synthetic, an_order_or_a_count_may_be_said_after_the_places) {
     EXPECT_EQ(e.ltl, expected_lbt(e)) << e.utterance;
     if (e.props.size() == 2 && e.pattern_type == "sequenced_visit") {
       ++orders;
-      // both places before the comma, the earlier one again after it
+      // both places before the comma, one of them named again after it
       EXPECT_TRUE(has_word(tail(e), e.props[0]) || has_word(tail(e), e.props[1]))
           << e.utterance;
       EXPECT_FALSE(tail(e).empty()) << e.utterance;
@@ -589,8 +589,8 @@ TEST(synthetic, an_order_or_a_count_may_be_said_after_the_places) {
   // at 0 the counts keep their place and their number in one clause
   int postposed = 0;
   for (const auto& e : draw(0.0))
-    if (e.pattern_type == "lower_restricted_avoidance" && e.utterance.find(", ") != std::string::npos)
-      ++postposed;
+    postposed += e.pattern_type == "lower_restricted_avoidance" &&
+                 e.utterance.find(", ") != std::string::npos;
   EXPECT_EQ(postposed, 0);
   synth_options bad;
   bad.afterthoughts = 1.5;
