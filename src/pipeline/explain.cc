@@ -317,6 +317,14 @@ class renderer {
     return out + ns[0];
   }
 
+  /// An upper bound on the visits of a place that must also be visited: "visit A at least
+  /// once, but at most twice" (the words the default model reads back to the same formula).
+  std::string bounded_visit(const ltl::pattern_instance& bound) const {
+    const std::string place = names(bound.props)[0];
+    if (bound.n == 1) return "visit " + place + " exactly once";
+    return "visit " + place + " at least once, but at most " + count_phrase(bound.n);
+  }
+
   std::string pattern_clause(const ltl::pattern_instance& in) const {
     const std::vector<std::string> ns = names(in.props);
     const std::string all = join_list(ns, "and");
@@ -418,9 +426,30 @@ std::string explain(formula f, const explain_options& options) {
   if (!options.use_patterns)
     return r.top(f);
   const ltl::recognition rec = ltl::recognize(f, options.recognize);
-  std::vector<std::string> clauses;
-  for (const auto& part : rec.parts) clauses.push_back(r.pattern_clause(part));
   using shape = ltl::recognition::shape_kind;
+  // In a conjunction, the visit of a place and a bound on its visits are one clause (F a and
+  // at most two visits: "visit A at least once, but at most twice"), not two that read like
+  // three visits ("visit A, and visit A at most twice").
+  const auto visits_of = [&](formula place) {
+    return std::find_if(rec.parts.begin(), rec.parts.end(), [&](const ltl::pattern_instance& q) {
+      return q.p == pattern::visit && q.props.size() == 1 && q.props[0] == place;
+    });
+  };
+  const auto bounded = [&](const ltl::pattern_instance& part) {
+    return rec.shape == shape::conjunction && part.p == pattern::upper_restricted_avoidance &&
+           part.props.size() == 1 && visits_of(part.props[0]) != rec.parts.end();
+  };
+  std::vector<std::string> clauses;
+  std::vector<formula> said_with_bound;
+  for (const auto& part : rec.parts)
+    if (bounded(part)) said_with_bound.push_back(part.props[0]);
+  for (const auto& part : rec.parts) {
+    if (part.p == pattern::visit && part.props.size() == 1 &&
+        std::find(said_with_bound.begin(), said_with_bound.end(), part.props[0]) !=
+            said_with_bound.end())
+      continue;
+    clauses.push_back(bounded(part) ? r.bounded_visit(part) : r.pattern_clause(part));
+  }
   switch (rec.shape) {
     case shape::single:
     case shape::conjunction:

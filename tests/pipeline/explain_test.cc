@@ -191,6 +191,19 @@ TEST(Explain, ConjunctionsAndDisjunctionsOfPatterns) {
   const formula twice = ltl::instantiate(ltl::pattern::exact_restricted_avoidance, a, 2).f;
   EXPECT_EQ(pl::explain(formula::And(twice, parse("!a U c")), landmark),
             "avoid desk A until you reach the bookshelf, and visit desk A exactly twice");
+  // A visit and a bound on the same place are one clause ("visit a , but at most twice").
+  const formula at_most_twice = ltl::instantiate(ltl::pattern::upper_restricted_avoidance, a, 2).f;
+  EXPECT_EQ(pl::explain(formula::And(parse("F a"), at_most_twice), landmark),
+            "visit desk A at least once, but at most twice");
+  EXPECT_EQ(pl::explain(formula::And(
+                            formula::And(parse("G ! b"), at_most_twice), parse("F a")), landmark),
+            "never go to the kitchen counter, and visit desk A at least once, but at most twice");
+  const formula at_most_once = ltl::instantiate(ltl::pattern::upper_restricted_avoidance, a, 1).f;
+  EXPECT_EQ(pl::explain(formula::And(at_most_once, parse("F a")), landmark),
+            "visit desk A exactly once");
+  // a bound on another place keeps both clauses
+  EXPECT_EQ(pl::explain(formula::And(parse("F c"), at_most_twice), landmark),
+            "visit the bookshelf, and visit desk A at most twice");
   // Part recognized, part not: the rest is rendered compositionally.
   EXPECT_EQ(pl::explain(parse("F a | X b"), landmark),
             "visit desk A; or alternatively, at the next step be at the kitchen counter");
