@@ -71,11 +71,11 @@ struct synth_options {
   /// An order or a count said after the places ("go to a and b , but visit b first": F & b F
   /// a; "go to a , but only once"; "visit a , and at least three times"; "you may visit a , but
   /// at most twice"): the chance that a sequenced visit of two places or a count, alone or as a
-  /// part of a composition, is said in one of those forms; half that chance for an upper bound
-  /// alone to be said after a visit ("visit a , but at most twice": & F a and the bound), and
-  /// a third of it for a sequence of two places to come with another place as the
-  /// alternative ("go to a and then b , or go to c": | F & a F b F c). 0 draws none and spends
-  /// no random draw on them.
+  /// part of a composition, is said in one of those forms; for commands of one pattern, half
+  /// that chance for an upper bound to be said after a visit ("visit a , but at most twice": &
+  /// F a and the bound), and a third of it for a sequence of two places to come with another
+  /// place as the alternative ("go to a and then b , or go to c": | F & a F b F c). 0 draws
+  /// none and spends no random draw on them.
   double afterthoughts = 0.0;
   /// (pattern_type, n) pairs never to produce, alone or inside a composition. A pair also
   /// excludes every other pair whose formula is the same (visit 1 = lower_restricted 1 = F a).
