@@ -430,23 +430,22 @@ std::string explain(formula f, const explain_options& options) {
   // In a conjunction, the visit of a place and a bound on its visits are one clause (F a and
   // at most two visits: "visit A at least once, but at most twice"), not two that read like
   // three visits ("visit A, and visit A at most twice").
-  const auto visits_of = [&](formula place) {
-    return std::find_if(rec.parts.begin(), rec.parts.end(), [&](const ltl::pattern_instance& q) {
-      return q.p == pattern::visit && q.props.size() == 1 && q.props[0] == place;
-    });
+  const auto is_visit_of = [](const ltl::pattern_instance& q, formula place) {
+    return q.p == pattern::visit && q.props.size() == 1 && q.props[0] == place;
   };
   const auto bounded = [&](const ltl::pattern_instance& part) {
     return rec.shape == shape::conjunction && part.p == pattern::upper_restricted_avoidance &&
-           part.props.size() == 1 && visits_of(part.props[0]) != rec.parts.end();
+           part.props.size() == 1 &&
+           std::any_of(rec.parts.begin(), rec.parts.end(),
+                       [&](const auto& q) { return is_visit_of(q, part.props[0]); });
   };
   std::vector<std::string> clauses;
   std::vector<formula> said_with_bound;
   for (const auto& part : rec.parts)
     if (bounded(part)) said_with_bound.push_back(part.props[0]);
   for (const auto& part : rec.parts) {
-    if (part.p == pattern::visit && part.props.size() == 1 &&
-        std::find(said_with_bound.begin(), said_with_bound.end(), part.props[0]) !=
-            said_with_bound.end())
+    if (std::any_of(said_with_bound.begin(), said_with_bound.end(),
+                    [&](formula place) { return is_visit_of(part, place); }))
       continue;
     clauses.push_back(bounded(part) ? r.bounded_visit(part) : r.pattern_clause(part));
   }
