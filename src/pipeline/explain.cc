@@ -434,10 +434,10 @@ std::string explain(formula f, const explain_options& options) {
     return q.p == pattern::visit && q.props.size() == 1 && q.props[0] == place;
   };
   const auto bounded = [&](const ltl::pattern_instance& part) {
-    return rec.shape == shape::conjunction && part.p == pattern::upper_restricted_avoidance &&
-           part.props.size() == 1 &&
-           std::any_of(rec.parts.begin(), rec.parts.end(),
-                       [&](const auto& q) { return is_visit_of(q, part.props[0]); });
+    return rec.shape == shape::conjunction && part.p == pattern::upper_restricted_avoidance
+           && part.props.size() == 1
+           && std::any_of(rec.parts.begin(), rec.parts.end(),
+                          [&](const auto& q) { return is_visit_of(q, part.props[0]); });
   };
   std::vector<std::string> clauses;
   std::vector<formula> said_with_bound;
